@@ -1,0 +1,1 @@
+vrpc_module(vrpc_automata vrpc_ltl buddy::bdd)

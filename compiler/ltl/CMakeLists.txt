@@ -1,0 +1,1 @@
+vrpc_module(vrpc_ltl vrpc_common)

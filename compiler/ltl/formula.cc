@@ -1,0 +1,460 @@
+#include "compiler/ltl/formula.h"
+
+#include "compiler/ltl/print.h"
+
+#include <algorithm>
+#include <cassert>
+#include <deque>
+#include <mutex>
+#include <stdexcept>
+#include <unordered_map>
+#include <unordered_set>
+
+namespace vrpc::ltl {
+
+/// An interned node. Created only by the Factory; never freed.
+struct Node {
+  Op op;
+  std::uint32_t id;
+  std::size_t hash;
+  std::vector<const Node*> kids;
+  const Proposition* prop = nullptr;
+  std::uint32_t length = 1;
+  // Syntactic classes.
+  bool boolean = false, nnf = false, eventual = false, universal = false;
+  bool safety = false, guarantee = false, obligation = false;
+};
+
+namespace {
+
+struct Key {
+  Op op;
+  const std::vector<const Node*>* kids;
+  const Proposition* prop;
+};
+
+std::size_t hash_of(Op op, const std::vector<const Node*>& kids, const Proposition* prop) {
+  std::size_t h = std::hash<int>()(static_cast<int>(op)) * 0x9E3779B97F4A7C15ull;
+  h ^= std::hash<const void*>()(prop) + 0x9E3779B9 + (h << 6) + (h >> 2);
+  for (const Node* k : kids) h ^= std::hash<const void*>()(k) + 0x9E3779B9 + (h << 6) + (h >> 2);
+  return h;
+}
+
+struct NodeHash {
+  using is_transparent = void;
+  std::size_t operator()(const Node* n) const { return n->hash; }
+};
+struct NodeEq {
+  bool operator()(const Node* a, const Node* b) const {
+    return a->op == b->op && a->prop == b->prop && a->kids == b->kids;
+  }
+};
+
+}  // namespace
+
+/// The unique table. Guarded by a mutex so that formulas may be built from
+/// several threads; nodes are never freed.
+struct Factory {
+  std::mutex mu;
+  std::deque<Node> nodes;
+  std::unordered_set<const Node*, NodeHash, NodeEq> table;
+  std::deque<Proposition> props;
+  // (class, binding node) -> proposition; binding null for plain names.
+  std::unordered_map<std::string, std::vector<Proposition*>> by_name;
+
+  static Factory& get() {
+    static Factory* f = new Factory();  // intentionally leaked: formulas outlive statics
+    return *f;
+  }
+
+  Formula intern(Op op, std::vector<const Node*> kids, const Proposition* prop) {
+    Node probe{op, 0, hash_of(op, kids, prop), std::move(kids), prop};
+    std::lock_guard<std::mutex> lock(mu);
+    auto it = table.find(&probe);
+    if (it != table.end()) return Formula(*it);
+    probe.id = static_cast<std::uint32_t>(nodes.size());
+    nodes.push_back(std::move(probe));
+    Node* n = &nodes.back();
+    classify(*n);
+    table.insert(n);
+    return Formula(n);
+  }
+
+  const Proposition* proposition(std::string_view cls, Formula binding, std::string name) {
+    std::lock_guard<std::mutex> lock(mu);
+    auto& bucket = by_name[name];
+    for (Proposition* p : bucket)
+      if (p->binding == binding && p->object_class == cls) return p;
+    props.push_back({std::move(name), std::string(cls), binding,
+                     static_cast<std::uint32_t>(props.size())});
+    bucket.push_back(&props.back());
+    return &props.back();
+  }
+
+  static void classify(Node& n) {
+    auto all = [&](auto pred) {
+      return std::all_of(n.kids.begin(), n.kids.end(), pred);
+    };
+    std::uint64_t len = 1;
+    for (const Node* k : n.kids) len += k->length;
+    n.length = static_cast<std::uint32_t>(std::min<std::uint64_t>(len, UINT32_MAX));
+    const Node* a = n.kids.empty() ? nullptr : n.kids[0];
+    const Node* b = n.kids.size() > 1 ? n.kids[1] : nullptr;
+    switch (n.op) {
+      case Op::kFalse:
+      case Op::kTrue:
+        n.boolean = n.nnf = n.eventual = n.universal = true;
+        n.safety = n.guarantee = n.obligation = true;
+        break;
+      case Op::kAp:
+        n.boolean = n.nnf = n.safety = n.guarantee = n.obligation = true;
+        break;
+      case Op::kNot:
+        n.boolean = a->boolean;
+        n.nnf = a->op == Op::kAp;
+        n.eventual = a->universal;
+        n.universal = a->eventual;
+        n.safety = a->guarantee;
+        n.guarantee = a->safety;
+        n.obligation = a->obligation;
+        break;
+      case Op::kX:
+        n.nnf = a->nnf;
+        n.eventual = a->eventual;
+        n.universal = a->universal;
+        n.safety = a->safety;
+        n.guarantee = a->guarantee;
+        n.obligation = a->obligation;
+        break;
+      case Op::kF:
+        n.nnf = a->nnf;
+        n.eventual = true;
+        n.universal = a->universal;
+        n.guarantee = a->guarantee;
+        n.safety = false;
+        n.obligation = a->guarantee;
+        break;
+      case Op::kG:
+        n.nnf = a->nnf;
+        n.universal = true;
+        n.eventual = a->eventual;
+        n.safety = a->safety;
+        n.obligation = a->safety;
+        break;
+      case Op::kAnd:
+      case Op::kOr:
+        n.boolean = all([](const Node* k) { return k->boolean; });
+        n.nnf = all([](const Node* k) { return k->nnf; });
+        n.eventual = all([](const Node* k) { return k->eventual; });
+        n.universal = all([](const Node* k) { return k->universal; });
+        n.safety = all([](const Node* k) { return k->safety; });
+        n.guarantee = all([](const Node* k) { return k->guarantee; });
+        n.obligation = all([](const Node* k) { return k->obligation; });
+        break;
+      case Op::kXor:
+      case Op::kEquiv: {
+        bool both = a->safety && a->guarantee && b->safety && b->guarantee;
+        n.boolean = a->boolean && b->boolean;
+        n.safety = n.guarantee = both;
+        n.obligation = a->obligation && b->obligation;
+        break;
+      }
+      case Op::kImplies:
+        n.boolean = a->boolean && b->boolean;
+        n.eventual = a->universal && b->eventual;
+        n.universal = a->eventual && b->universal;
+        n.safety = a->guarantee && b->safety;
+        n.guarantee = a->safety && b->guarantee;
+        n.obligation = a->obligation && b->obligation;
+        break;
+      case Op::kU:
+        n.nnf = a->nnf && b->nnf;
+        n.eventual = a->eventual || b->eventual;
+        n.universal = a->universal && b->universal;
+        n.guarantee = a->guarantee && b->guarantee;
+        n.obligation = n.guarantee;
+        break;
+      case Op::kM:
+        n.nnf = a->nnf && b->nnf;
+        n.eventual = b->eventual;
+        n.universal = a->universal && b->universal;
+        n.guarantee = a->guarantee && b->guarantee;
+        n.obligation = n.guarantee;
+        break;
+      case Op::kR:
+        n.nnf = a->nnf && b->nnf;
+        n.universal = a->universal || b->universal;
+        n.eventual = a->eventual && b->eventual;
+        n.safety = a->safety && b->safety;
+        n.obligation = n.safety;
+        break;
+      case Op::kW:
+        n.nnf = a->nnf && b->nnf;
+        n.universal = b->universal;
+        n.eventual = a->eventual && b->eventual;
+        n.safety = a->safety && b->safety;
+        n.obligation = n.safety;
+        break;
+    }
+    if (n.boolean) n.safety = n.guarantee = n.obligation = true;
+  }
+};
+
+namespace {
+
+Formula leaf(Op op) { return Factory::get().intern(op, {}, nullptr); }
+
+/// Canonical name of a bound object: `cls^{binding}` with the binding
+/// printed in Spot syntax (Boolean formulas only).
+std::string bound_name(std::string_view cls, Formula b) {
+  return std::string(cls) + "^{" + to_string(b) + "}";
+}
+
+}  // namespace
+
+const char* op_name(Op op) {
+  switch (op) {
+    case Op::kFalse: return "false";
+    case Op::kTrue: return "true";
+    case Op::kAp: return "ap";
+    case Op::kNot: return "!";
+    case Op::kX: return "X";
+    case Op::kF: return "F";
+    case Op::kG: return "G";
+    case Op::kAnd: return "&";
+    case Op::kOr: return "|";
+    case Op::kXor: return "xor";
+    case Op::kImplies: return "->";
+    case Op::kEquiv: return "<->";
+    case Op::kU: return "U";
+    case Op::kR: return "R";
+    case Op::kW: return "W";
+    case Op::kM: return "M";
+  }
+  return "?";
+}
+
+Formula Formula::tt() { return leaf(Op::kTrue); }
+Formula Formula::ff() { return leaf(Op::kFalse); }
+
+Formula Formula::ap(std::string_view name) {
+  const Proposition* p = Factory::get().proposition("", Formula(), std::string(name));
+  return Factory::get().intern(Op::kAp, {}, p);
+}
+
+Formula Formula::object(std::string_view cls, Formula binding) {
+  if (!binding || binding.is_tt()) return ap(cls);
+  if (!binding.is_boolean())
+    throw std::invalid_argument("binding of '" + std::string(cls) + "' must be Boolean");
+  const Proposition* p = Factory::get().proposition(cls, binding, bound_name(cls, binding));
+  return Factory::get().intern(Op::kAp, {}, p);
+}
+
+Formula Formula::Not(Formula f) {
+  switch (f.kind()) {
+    case Op::kTrue: return ff();
+    case Op::kFalse: return tt();
+    case Op::kNot: return f[0];
+    default: return Factory::get().intern(Op::kNot, {f.node_}, nullptr);
+  }
+}
+
+Formula Formula::X(Formula f) {
+  if (f.is_constant()) return f;
+  return Factory::get().intern(Op::kX, {f.node_}, nullptr);
+}
+
+Formula Formula::F(Formula f) {
+  if (f.is_constant() || f.kind() == Op::kF) return f;
+  return Factory::get().intern(Op::kF, {f.node_}, nullptr);
+}
+
+Formula Formula::G(Formula f) {
+  if (f.is_constant() || f.kind() == Op::kG) return f;
+  return Factory::get().intern(Op::kG, {f.node_}, nullptr);
+}
+
+Formula Formula::And(std::vector<Formula> fs) { return make(Op::kAnd, std::move(fs)); }
+Formula Formula::Or(std::vector<Formula> fs) { return make(Op::kOr, std::move(fs)); }
+
+Formula Formula::Xor(Formula a, Formula b) {
+  if (a == b) return ff();
+  if (a.is_ff()) return b;
+  if (b.is_ff()) return a;
+  if (a.is_tt()) return Not(b);
+  if (b.is_tt()) return Not(a);
+  if (Not(a) == b) return tt();
+  if (b < a) std::swap(a, b);
+  return Factory::get().intern(Op::kXor, {a.node_, b.node_}, nullptr);
+}
+
+Formula Formula::Implies(Formula a, Formula b) {
+  if (a.is_tt()) return b;
+  if (a.is_ff() || b.is_tt() || a == b) return tt();
+  if (b.is_ff()) return Not(a);
+  return Factory::get().intern(Op::kImplies, {a.node_, b.node_}, nullptr);
+}
+
+Formula Formula::Equiv(Formula a, Formula b) {
+  if (a == b) return tt();
+  if (a.is_tt()) return b;
+  if (b.is_tt()) return a;
+  if (a.is_ff()) return Not(b);
+  if (b.is_ff()) return Not(a);
+  if (Not(a) == b) return ff();
+  if (b < a) std::swap(a, b);
+  return Factory::get().intern(Op::kEquiv, {a.node_, b.node_}, nullptr);
+}
+
+Formula Formula::U(Formula a, Formula b) {
+  if (b.is_constant() || a == b) return b;
+  if (a.is_ff()) return b;
+  if (a.is_tt()) return F(b);
+  return Factory::get().intern(Op::kU, {a.node_, b.node_}, nullptr);
+}
+
+Formula Formula::R(Formula a, Formula b) {
+  if (b.is_constant() || a == b) return b;
+  if (a.is_tt()) return b;
+  if (a.is_ff()) return G(b);
+  return Factory::get().intern(Op::kR, {a.node_, b.node_}, nullptr);
+}
+
+Formula Formula::W(Formula a, Formula b) {
+  if (b.is_tt() || a.is_tt()) return tt();
+  if (a.is_ff() || a == b) return b;
+  if (b.is_ff()) return G(a);
+  return Factory::get().intern(Op::kW, {a.node_, b.node_}, nullptr);
+}
+
+Formula Formula::M(Formula a, Formula b) {
+  if (b.is_ff() || a.is_ff()) return ff();
+  if (a.is_tt() || a == b) return b;
+  if (b.is_tt()) return F(a);
+  return Factory::get().intern(Op::kM, {a.node_, b.node_}, nullptr);
+}
+
+Formula Formula::make(Op op, std::vector<Formula> c) {
+  auto need = [&](std::size_t n) {
+    if (c.size() != n)
+      throw std::invalid_argument(std::string("operator ") + op_name(op) + " takes " +
+                                  std::to_string(n) + " operand(s)");
+    for (Formula f : c)
+      if (!f) throw std::invalid_argument("null operand");
+  };
+  switch (op) {
+    case Op::kTrue: return tt();
+    case Op::kFalse: return ff();
+    case Op::kAp: throw std::invalid_argument("make(kAp): use Formula::ap");
+    case Op::kNot: need(1); return Not(c[0]);
+    case Op::kX: need(1); return X(c[0]);
+    case Op::kF: need(1); return F(c[0]);
+    case Op::kG: need(1); return G(c[0]);
+    case Op::kXor: need(2); return Xor(c[0], c[1]);
+    case Op::kImplies: need(2); return Implies(c[0], c[1]);
+    case Op::kEquiv: need(2); return Equiv(c[0], c[1]);
+    case Op::kU: need(2); return U(c[0], c[1]);
+    case Op::kR: need(2); return R(c[0], c[1]);
+    case Op::kW: need(2); return W(c[0], c[1]);
+    case Op::kM: need(2); return M(c[0], c[1]);
+    case Op::kAnd:
+    case Op::kOr: break;
+  }
+  const Op absorbing = op == Op::kAnd ? Op::kFalse : Op::kTrue;
+  const Op neutral = op == Op::kAnd ? Op::kTrue : Op::kFalse;
+  std::vector<const Node*> kids;
+  kids.reserve(c.size());
+  for (Formula f : c) {
+    if (!f) throw std::invalid_argument("null formula in n-ary operator");
+    if (f.kind() == absorbing) return f;
+    if (f.kind() == neutral) continue;
+    if (f.kind() == op)
+      for (const Node* k : f.node_->kids) kids.push_back(k);
+    else
+      kids.push_back(f.node_);
+  }
+  auto by_id = [](const Node* a, const Node* b) { return a->id < b->id; };
+  std::sort(kids.begin(), kids.end(), by_id);
+  kids.erase(std::unique(kids.begin(), kids.end()), kids.end());
+  for (const Node* k : kids)
+    if (k->op == Op::kNot && std::binary_search(kids.begin(), kids.end(), k->kids[0], by_id))
+      return Formula(Factory::get().intern(absorbing, {}, nullptr));
+  if (kids.empty()) return Factory::get().intern(neutral, {}, nullptr);
+  if (kids.size() == 1) return Formula(kids[0]);
+  return Factory::get().intern(op, std::move(kids), nullptr);
+}
+
+Op Formula::kind() const { return node_->op; }
+std::size_t Formula::size() const { return node_->kids.size(); }
+Formula Formula::operator[](std::size_t i) const { return Formula(node_->kids.at(i)); }
+std::vector<Formula> Formula::children() const {
+  std::vector<Formula> out;
+  out.reserve(node_->kids.size());
+  for (const Node* k : node_->kids) out.push_back(Formula(k));
+  return out;
+}
+std::uint32_t Formula::id() const { return node_ ? node_->id : UINT32_MAX; }
+const Proposition& Formula::prop() const {
+  assert(node_->op == Op::kAp);
+  return *node_->prop;
+}
+const std::string& Formula::ap_name() const { return prop().name; }
+bool Formula::is_literal() const {
+  return kind() == Op::kAp || (kind() == Op::kNot && node_->kids[0]->op == Op::kAp);
+}
+bool Formula::is_boolean() const { return node_->boolean; }
+bool Formula::is_nnf() const { return node_->nnf; }
+bool Formula::is_eventual() const { return node_->eventual; }
+bool Formula::is_universal() const { return node_->universal; }
+bool Formula::is_syntactic_safety() const { return node_->safety; }
+bool Formula::is_syntactic_guarantee() const { return node_->guarantee; }
+bool Formula::is_syntactic_obligation() const { return node_->obligation; }
+std::size_t Formula::length() const { return node_->length; }
+
+std::vector<const Proposition*> all_propositions() {
+  Factory& f = Factory::get();
+  std::lock_guard<std::mutex> lock(f.mu);
+  std::vector<const Proposition*> out;
+  for (const Proposition& p : f.props) out.push_back(&p);
+  return out;
+}
+
+std::vector<Formula> atomic_propositions(Formula f) {
+  std::vector<Formula> out;
+  std::unordered_set<const Node*> seen;
+  // Depth-first, left to right.
+  std::function<void(Formula)> walk = [&](Formula g) {
+    if (!seen.insert(g.node()).second) return;
+    if (g.kind() == Op::kAp) {
+      out.push_back(g);
+      return;
+    }
+    for (std::size_t i = 0; i < g.size(); ++i) walk(g[i]);
+  };
+  walk(f);
+  return out;
+}
+
+Formula map_aps(Formula f, const std::function<Formula(Formula)>& leaf_map) {
+  std::unordered_map<const Node*, Formula> memo;
+  std::function<Formula(Formula)> rec = [&](Formula g) -> Formula {
+    auto it = memo.find(g.node());
+    if (it != memo.end()) return it->second;
+    Formula r;
+    if (g.kind() == Op::kAp) {
+      r = leaf_map(g);
+      if (!r) r = g;
+    } else if (g.size() == 0) {
+      r = g;
+    } else {
+      std::vector<Formula> kids;
+      for (std::size_t i = 0; i < g.size(); ++i) kids.push_back(rec(g[i]));
+      r = Formula::make(g.kind(), std::move(kids));
+    }
+    memo.emplace(g.node(), r);
+    return r;
+  };
+  return rec(f);
+}
+
+}  // namespace vrpc::ltl

@@ -1,0 +1,30 @@
+// Printers for formulas: Spot's ASCII syntax, the paper's Unicode, LaTeX.
+#pragma once
+
+#include <string>
+
+#include "compiler/ltl/formula.h"
+
+namespace vrpc::ltl {
+
+/// Output notation.
+enum class Syntax {
+  kSpot,     ///< `G F a & (b U c)`: re-parses with Spot and with vrpc
+  kUnicode,  ///< `□◇a ∧ (b 𝒰 c)`, as the paper writes
+  kLatex,    ///< `\square \lozenge a \land (b \mathbin{\mathcal{U}} c)`
+};
+
+/// Prints `f` with the fewest parentheses that keep Spot's precedence
+/// (loosest first: `-> <->`, `|`, `xor`, `&`, `U R W M`, unary), except that
+/// nested binary temporal and implication operators are always
+/// parenthesized, as Spot does. The result re-parses to the same formula.
+std::string to_string(Formula f, Syntax syntax = Syntax::kSpot);
+
+/// Prints an atomic proposition's name, quoted ("...") when it would not
+/// re-lex as itself (a keyword, `Fa`, a name with spaces).
+std::string ap_to_string(const Proposition& p, Syntax syntax = Syntax::kSpot);
+
+/// True if `name` is printed bare in Spot syntax (no quotes needed).
+bool is_bare_ap_name(const std::string& name);
+
+}  // namespace vrpc::ltl

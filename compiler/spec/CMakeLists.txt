@@ -1,0 +1,1 @@
+vrpc_module(vrpc_spec vrpc_ltl vrpc_common)

@@ -1,0 +1,1 @@
+# runtime/: not yet built (see runtime/README.md)

@@ -1,0 +1,1 @@
+# CLI-level tests (golden runs of the vrpc binary) are added here.

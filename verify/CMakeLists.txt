@@ -1,0 +1,1 @@
+vrpc_module(vrpc_verify vrpc_automata vrpc_ltl)
