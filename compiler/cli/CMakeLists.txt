@@ -1,1 +1,4 @@
-# filled in by the cli module
+# The `vrpc` command: thin mains over the libraries.
+file(GLOB srcs CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+add_executable(vrpc ${srcs})
+target_link_libraries(vrpc PRIVATE vrpc_spec vrpc_automata vrpc_common CLI11::CLI11)

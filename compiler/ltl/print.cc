@@ -87,8 +87,10 @@ std::string latex_ap(const std::string& name) {
 
 void print(std::string& out, Formula f, Syntax s, int ctx);
 
+/// `ctx` is the binding level the context requires; 0 means top level. As
+/// Spot does, a binary operand of a binary operator is always parenthesized.
 void print_child(std::string& out, Formula f, Syntax s, int ctx) {
-  if (level(f.kind()) < ctx) {
+  if (level(f.kind()) < ctx || (ctx > 0 && ctx <= 6 && level(f.kind()) <= 5)) {
     out += s == Syntax::kLatex ? "\\left(" : "(";
     print(out, f, s, 0);
     out += s == Syntax::kLatex ? "\\right)" : ")";

@@ -14,10 +14,10 @@ enum class Syntax {
   kLatex,    ///< `\square \lozenge a \land (b \mathbin{\mathcal{U}} c)`
 };
 
-/// Prints `f` with the fewest parentheses that keep Spot's precedence
-/// (loosest first: `-> <->`, `|`, `xor`, `&`, `U R W M`, unary), except that
-/// nested binary temporal and implication operators are always
-/// parenthesized, as Spot does. The result re-parses to the same formula.
+/// Prints `f` in the chosen notation. As Spot does, every operand that is
+/// itself a binary operator is parenthesized (`(a & b) | c`, `a U (b U c)`),
+/// unary operators take no parentheses (`GFa`, `G!a`), so the text reads the
+/// same under any precedence convention; it re-parses to the same formula.
 std::string to_string(Formula f, Syntax syntax = Syntax::kSpot);
 
 /// Prints an atomic proposition's name, quoted ("...") when it would not

@@ -1,0 +1,103 @@
+// vrpc check (FILE.mission | --formula 'φ'): parse, resolve, translate, and
+// say whether the task is satisfiable.
+#include <iostream>
+#include <sstream>
+
+#include "compiler/automata/satisfiability.h"
+#include "compiler/cli/cli.h"
+#include "compiler/ltl/print.h"
+
+namespace vrpc::cli {
+
+namespace {
+
+struct CheckOptions {
+  std::string file;
+  std::string formula;
+  std::string syntax = "spot";
+};
+
+ltl::Syntax parse_syntax(const std::string& s) {
+  return s == "unicode" ? ltl::Syntax::kUnicode
+         : s == "latex" ? ltl::Syntax::kLatex
+                        : ltl::Syntax::kSpot;
+}
+
+std::string props_of(const automata::Nba& nba, ltl::Syntax syn) {
+  std::string out;
+  for (std::size_t i = 0; i < nba.aps.size(); ++i) {
+    if (i) out += ", ";
+    out += ltl::to_string(nba.aps[i], syn);
+  }
+  return out;
+}
+
+int run_check(const CheckOptions& o, const GlobalOptions& g) {
+  std::optional<TaskInput> in = load_task(o.file, o.formula, g);
+  if (!in) return kError;
+  const ltl::Syntax syn = parse_syntax(o.syntax);
+  std::vector<ltl::Formula> cs;
+  for (const spec::Conjunct& c : in->conjuncts) cs.push_back(c.formula);
+  automata::SatReport r = automata::analyze_satisfiability(cs);
+
+  std::ostream& out = std::cout;
+  std::size_t acc = 0;
+  for (bool a : r.nba.accepting) acc += a;
+  out << "vrpc: " << in->display << ": " << (r.example ? "satisfiable" : "unsatisfiable") << '\n';
+  out << "  task: " << ltl::to_string(r.task, syn) << '\n';
+  out << "  propositions (" << r.nba.aps.size() << "): " << props_of(r.nba, syn) << '\n';
+  out << "  automaton: " << r.nba.num_states() << " states, " << r.nba.num_edges() << " edges, "
+      << acc << " accepting (translated in " << r.translate_ms << " ms)\n";
+
+  Diagnostics ds;
+  auto span_of = [&](std::size_t i) {
+    return in->conjuncts[i].span.end > in->conjuncts[i].span.begin
+               ? in->conjuncts[i].span
+               : Span{0, static_cast<std::uint32_t>(in->source->text().size())};
+  };
+  if (!r.example) {
+    out << "  " << (r.core_is_minimum ? "smallest" : "minimal") << " conflicting set ("
+        << r.core.size() << " of " << cs.size() << " conjuncts):\n";
+    for (std::size_t i : r.core) {
+      out << "    " << (i + 1) << ": " << ltl::to_string(cs[i], syn) << '\n';
+      Diagnostic& d = ds.error(in->source, span_of(i),
+                               "conjunct " + std::to_string(i + 1) + " is part of the conflict");
+      d.severity = Severity::kNote;
+    }
+    std::cout.flush();
+    print_diagnostics(ds, g);
+    return kNegative;
+  }
+  out << "  example word: " << automata::to_string(r.example->word) << '\n';
+  if (r.valid)
+    ds.warning(in->source, Span{0, static_cast<std::uint32_t>(in->source->text().size())},
+               "valid-task", "the task is valid: every behaviour satisfies it");
+  for (std::size_t k = 0; k < r.implied.size(); ++k) {
+    std::size_t i = r.implied[k];
+    std::string msg = "conjunct " + std::to_string(i + 1) + " '" + ltl::to_string(cs[i], syn) +
+                      "' ";
+    msg += r.repeats[k] ? "repeats conjunct " + std::to_string(*r.repeats[k] + 1)
+                        : std::string("is implied by the other conjuncts");
+    ds.warning(in->source, span_of(i), "implied-conjunct", msg);
+  }
+  std::cout.flush();
+  print_diagnostics(ds, g);
+  return kOk;
+}
+
+}  // namespace
+
+Action register_check(CLI::App& app, const GlobalOptions& g) {
+  auto o = std::make_shared<CheckOptions>();
+  app.add_option("file", o->file, "Mission file (.mission)");
+  app.add_option("-f,--formula", o->formula, "An LTL formula instead of a file");
+  app.add_option("--syntax", o->syntax, "Notation of printed formulas")
+      ->check(CLI::IsMember({"spot", "unicode", "latex"}))
+      ->capture_default_str();
+  app.footer(
+      "Exit: 0 satisfiable, 1 unsatisfiable (with the smallest conflicting set of conjuncts),\n"
+      "2 an error. Warnings: valid-task, implied-conjunct (switch off with -W no-NAME).");
+  return [o, &g] { return run_check(*o, g); };
+}
+
+}  // namespace vrpc::cli

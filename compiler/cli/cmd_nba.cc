@@ -1,0 +1,57 @@
+// vrpc nba (FILE.mission | --formula 'φ') [--format text|dot|hoa]: print the
+// Büchi automaton of a task.
+#include "compiler/automata/dot.h"
+#include "compiler/automata/hoa.h"
+#include "compiler/automata/text.h"
+#include "compiler/automata/translate.h"
+#include "compiler/cli/cli.h"
+#include "compiler/ltl/print.h"
+
+namespace vrpc::cli {
+
+namespace {
+
+struct NbaOptions {
+  std::string file;
+  std::string formula;
+  std::string format = "text";
+  std::string output;
+  bool no_simplify = false;
+  bool no_reduce = false;
+};
+
+int run_nba(const NbaOptions& o, const GlobalOptions& g) {
+  std::optional<TaskInput> in = load_task(o.file, o.formula, g);
+  if (!in) return kError;
+  automata::TranslateOptions topts;
+  topts.simplify = !o.no_simplify;
+  topts.reduce = !o.no_reduce;
+  automata::Nba nba = automata::translate(in->task, topts);
+  const std::string name = ltl::to_string(in->task);
+  std::string text;
+  if (o.format == "hoa")
+    text = automata::to_hoa(nba, name);
+  else if (o.format == "dot")
+    text = automata::to_dot(nba, name);
+  else
+    text = automata::to_text(nba);
+  return write_output(o.output, text) ? kOk : kError;
+}
+
+}  // namespace
+
+Action register_nba(CLI::App& app, const GlobalOptions& g) {
+  auto o = std::make_shared<NbaOptions>();
+  app.add_option("file", o->file, "Mission file (.mission)");
+  app.add_option("-f,--formula", o->formula, "An LTL formula instead of a file");
+  app.add_option("--format", o->format, "Output format")
+      ->check(CLI::IsMember({"text", "dot", "hoa"}))
+      ->capture_default_str();
+  app.add_option("-o,--output", o->output, "Write to this file (atomically) instead of stdout");
+  app.add_flag("--no-simplify", o->no_simplify, "Do not rewrite the formula before translation");
+  app.add_flag("--no-reduce", o->no_reduce, "Do not reduce the automaton after translation");
+  app.footer("Exit: 0 success, 2 an error. `dot -Tsvg` renders the DOT output.");
+  return [o, &g] { return run_nba(*o, g); };
+}
+
+}  // namespace vrpc::cli

@@ -1,0 +1,58 @@
+// vrpc: the mission compiler, verifier and runtime, one command with
+// subcommands. Exit codes: 0 success, 1 a negative answer, 2 an error.
+#include <iostream>
+
+#include "compiler/cli/cli.h"
+
+int main(int argc, char** argv) {
+  using namespace vrpc::cli;
+  CLI::App app{
+      "vrpc: formal-methods mission compiler, verifier and runtime for legged robots.\n"
+      "Exit codes: 0 success, 1 a negative answer (unsatisfiable, no plan), 2 an error.",
+      "vrpc"};
+  app.require_subcommand(1);
+  app.fallthrough();  // global options may follow the subcommand
+  app.set_version_flag("--version", "vrpc 0.1.0");
+  GlobalOptions global;
+  app.add_option("--color", global.color, "Coloured diagnostics")
+      ->check(CLI::IsMember({"auto", "always", "never"}))
+      ->capture_default_str();
+  app.add_option("-W", global.warnings,
+                 "Switch a named warning off: -W no-NAME (names in docs/CLI.md)");
+
+  struct Sub {
+    const char* name;
+    const char* help;
+    Register reg;
+  };
+  const Sub subs[] = {
+      {"check", "Parse, resolve and translate a task; report satisfiability", register_check},
+      {"nba", "Print the Büchi automaton of a task (text, DOT or HOA)", register_nba},
+      {"ltl2nba", "Translate formulas (one per line) to HOA, or print statistics",
+       register_ltl2nba},
+      {"fmt", "Print a mission file in canonical form", register_fmt},
+  };
+  std::vector<std::pair<CLI::App*, Action>> actions;
+  for (const Sub& s : subs) {
+    CLI::App* sub = app.add_subcommand(s.name, s.help);
+    actions.emplace_back(sub, s.reg(*sub, global));
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "vrpc: error: " << e.what() << "\n(run 'vrpc --help' or 'vrpc SUBCOMMAND --help')\n";
+    return kError;
+  }
+  try {
+    for (auto& [sub, action] : actions)
+      if (sub->parsed()) return action();
+  } catch (const std::exception& e) {
+    print_error(e.what());
+    return kError;
+  }
+  return kError;
+}

@@ -1,0 +1,119 @@
+#include "compiler/ltl/formula.h"
+
+#include <gtest/gtest.h>
+
+#include "compiler/ltl/print.h"
+
+namespace vrpc::ltl {
+namespace {
+
+using F = Formula;
+
+TEST(Formula, InterningMakesEqualFormulasIdentical) {
+  F a = F::ap("a"), b = F::ap("b");
+  EXPECT_EQ(F::U(a, b), F::U(F::ap("a"), F::ap("b")));
+  EXPECT_NE(F::U(a, b), F::U(b, a));
+  EXPECT_EQ(F::And(a, b), F::And(b, a));  // commutative: children sorted
+  EXPECT_EQ(F::And({a, F::And(b, a)}), F::And(a, b));  // flattened, deduplicated
+}
+
+TEST(Formula, TrivialIdentitiesInBuilders) {
+  F a = F::ap("a"), b = F::ap("b");
+  EXPECT_EQ(F::Not(F::Not(a)), a);
+  EXPECT_EQ(F::F(F::F(a)), F::F(a));
+  EXPECT_EQ(F::G(F::G(a)), F::G(a));
+  EXPECT_EQ(F::X(F::tt()), F::tt());
+  EXPECT_EQ(F::And(a, F::Not(a)), F::ff());
+  EXPECT_EQ(F::Or(a, F::Not(a)), F::tt());
+  EXPECT_EQ(F::And(a, F::tt()), a);
+  EXPECT_EQ(F::Or(a, F::tt()), F::tt());
+  EXPECT_EQ(F::U(F::tt(), a), F::F(a));
+  EXPECT_EQ(F::R(F::ff(), a), F::G(a));
+  EXPECT_EQ(F::W(a, F::ff()), F::G(a));
+  EXPECT_EQ(F::M(a, F::tt()), F::F(a));
+  EXPECT_EQ(F::U(a, a), a);
+  EXPECT_EQ(F::Implies(a, F::ff()), F::Not(a));
+  EXPECT_EQ(F::Equiv(a, F::ff()), F::Not(a));
+  EXPECT_EQ(F::Xor(a, b), F::Xor(b, a));
+  EXPECT_EQ(F::Xor(a, a), F::ff());
+}
+
+TEST(Formula, ObjectPropositionsPerClassAndBinding) {
+  F A = F::ap("A"), B = F::ap("B"), C = F::ap("C");
+  F d1 = F::object("doctor", F::Or(B, C));
+  F d2 = F::object("doctor", F::Or(C, B));
+  F d3 = F::object("doctor", A);
+  EXPECT_EQ(d1, d2);  // same (class, binding) pair: one proposition
+  EXPECT_NE(d1, d3);
+  EXPECT_EQ(F::object("doctor", F::tt()), F::ap("doctor"));
+  EXPECT_TRUE(d1.prop().is_bound_object());
+  EXPECT_EQ(d1.prop().object_class, "doctor");
+  EXPECT_EQ(d1.ap_name(), "doctor^{B | C}");
+  EXPECT_THROW(F::object("doctor", F::F(A)), std::invalid_argument);
+}
+
+TEST(Formula, SyntacticClasses) {
+  F a = F::ap("a"), b = F::ap("b");
+  EXPECT_TRUE(F::F(a).is_eventual());
+  EXPECT_TRUE(F::G(F::F(a)).is_eventual());
+  EXPECT_TRUE(F::G(F::F(a)).is_universal());
+  EXPECT_FALSE(a.is_eventual());
+  EXPECT_TRUE(F::G(a).is_syntactic_safety());
+  EXPECT_FALSE(F::G(a).is_syntactic_guarantee());
+  EXPECT_TRUE(F::U(a, b).is_syntactic_guarantee());
+  EXPECT_TRUE(F::And(F::G(a), F::F(b)).is_syntactic_obligation());
+  EXPECT_FALSE(F::G(F::F(a)).is_syntactic_obligation());
+  EXPECT_TRUE(F::And(a, F::Not(b)).is_boolean());
+  EXPECT_TRUE(F::U(a, F::Not(b)).is_nnf());
+  EXPECT_FALSE(F::Not(F::X(a)).is_nnf());
+  EXPECT_EQ(F::U(a, F::Not(b)).length(), 4u);
+}
+
+TEST(Formula, AtomicPropositionsInFirstOccurrenceOrder) {
+  F a = F::ap("a"), b = F::ap("b"), c = F::ap("c");
+  std::vector<F> aps = atomic_propositions(F::U(c, F::Implies(a, F::X(c))));
+  ASSERT_EQ(aps.size(), 2u);
+  EXPECT_EQ(aps[0], c);
+  EXPECT_EQ(aps[1], a);
+  F m = map_aps(F::U(a, b), [&](F p) { return p == a ? c : F(); });
+  EXPECT_EQ(m, F::U(c, b));
+}
+
+TEST(Print, SpotSyntaxWithMinimalParentheses) {
+  F a = F::ap("a"), b = F::ap("b"), c = F::ap("c");
+  EXPECT_EQ(to_string(F::G(F::F(a))), "GFa");
+  EXPECT_EQ(to_string(F::Equiv(a, F::Implies(b, c))), "a <-> (b -> c)");
+  EXPECT_EQ(to_string(F::Or(a, F::Xor(b, c))), "a | (b xor c)");
+  EXPECT_EQ(to_string(F::U(a, F::U(b, c))), "a U (b U c)");
+  EXPECT_EQ(to_string(F::And(F::Or(a, b), c)), "c & (a | b)");  // children by id
+  EXPECT_EQ(to_string(F::And({F::G(F::F(a)), F::G(F::F(b)), c})), "GFa & c & GFb");
+  EXPECT_EQ(to_string(F::G(F::Implies(a, F::F(b)))), "G(a -> Fb)");
+  EXPECT_EQ(to_string(F::Not(F::U(a, b))), "!(a U b)");
+  EXPECT_EQ(to_string(F::tt()), "1");
+  EXPECT_EQ(to_string(F::F(F::ap("Abc"))), "F Abc");
+  EXPECT_EQ(to_string(F::F(F::ap("Fa"))), "F\"Fa\"");
+  EXPECT_EQ(to_string(F::ap("U")), "\"U\"");
+  EXPECT_EQ(to_string(F::G(F::F(F::object("doctor", F::Or(F::ap("B"), F::ap("C")))))),
+            "GFdoctor^{B | C}");
+}
+
+TEST(Print, UnicodeAndLatex) {
+  F a = F::ap("a"), b = F::ap("b");
+  EXPECT_EQ(to_string(F::And(F::G(F::F(a)), F::U(a, F::Not(b))), Syntax::kUnicode),
+            "□◇a ∧ (a 𝒰 ¬b)");
+  EXPECT_EQ(to_string(F::G(F::F(a)), Syntax::kLatex), "\\square \\lozenge \\mathit{a}");
+}
+
+TEST(Print, BareNames) {
+  EXPECT_TRUE(is_bare_ap_name("room_a"));
+  EXPECT_TRUE(is_bare_ap_name("A"));
+  EXPECT_TRUE(is_bare_ap_name("FA"));  // F followed by an uppercase letter stays a name
+  EXPECT_FALSE(is_bare_ap_name("Fa"));
+  EXPECT_FALSE(is_bare_ap_name("GF"));
+  EXPECT_FALSE(is_bare_ap_name("xor"));
+  EXPECT_FALSE(is_bare_ap_name("a b"));
+  EXPECT_FALSE(is_bare_ap_name("1a"));
+}
+
+}  // namespace
+}  // namespace vrpc::ltl
