@@ -178,6 +178,8 @@ std::optional<AcceptingRun> find_accepting_run(const Nba& nba) {
   return run;
 }
 
-bool is_empty(const Nba& nba) { return !find_accepting_run(nba).has_value(); }
+bool is_empty(const Nba& nba) {
+  return !find_accepting_run(nba).has_value();
+}
 
 }  // namespace vrpc::automata
