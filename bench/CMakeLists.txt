@@ -1,1 +1,9 @@
-
+# bench_ltl: the LTL -> Büchi translator against the LTL2BA and Spot -B
+# reference sizes of /work/shared/bench/ltl (see bench/ltl_bench.cc).
+add_executable(bench_ltl ltl_bench.cc)
+target_link_libraries(bench_ltl PRIVATE vrpc_automata vrpc_ltl)
+if(TARGET vrpc_spec AND EXISTS ${PROJECT_SOURCE_DIR}/compiler/spec/parse.h)
+  target_link_libraries(bench_ltl PRIVATE vrpc_spec)
+endif()
+target_compile_definitions(bench_ltl PRIVATE
+                           VRPC_LTL_BENCH_DIR="${PROJECT_SOURCE_DIR}/../shared/bench/ltl")

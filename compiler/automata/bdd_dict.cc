@@ -46,6 +46,8 @@ int bdd_var(ltl::Formula ap) {
   return v;
 }
 
+int bdd_num_ap_vars() { return static_cast<int>(dict().ap_of.size()); }
+
 ltl::Formula bdd_var_ap(int var) { return dict().ap_of.at(static_cast<std::size_t>(var)); }
 
 bdd bdd_of_ap(ltl::Formula ap) { return bdd_ithvar(bdd_var(ap)); }

@@ -19,6 +19,10 @@ void ensure_bdd_init();
 /// The BDD variable of proposition `ap` (an `Op::kAp` formula), allocated on
 /// first use.
 int bdd_var(ltl::Formula ap);
+/// Number of BDD variables allocated to propositions so far: variables
+/// [0, n) are propositions. Algorithms may use variables >= n as scratch
+/// space (extending bdd_varnum as needed) while they allocate no proposition.
+int bdd_num_ap_vars();
 /// The proposition of a BDD variable allocated by bdd_var.
 ltl::Formula bdd_var_ap(int var);
 /// `bdd_ithvar(bdd_var(ap))`.

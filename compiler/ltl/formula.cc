@@ -169,7 +169,7 @@ struct Factory {
         break;
       case Op::kU:
         n.nnf = a->nnf && b->nnf;
-        n.eventual = a->eventual || b->eventual;
+        n.eventual = b->eventual;  // a U e = e; (F p) U q is not eventual
         n.universal = a->universal && b->universal;
         n.guarantee = a->guarantee && b->guarantee;
         n.obligation = n.guarantee;
@@ -183,7 +183,7 @@ struct Factory {
         break;
       case Op::kR:
         n.nnf = a->nnf && b->nnf;
-        n.universal = a->universal || b->universal;
+        n.universal = b->universal;  // a R u = u; (G p) R q is not universal
         n.eventual = a->eventual && b->eventual;
         n.safety = a->safety && b->safety;
         n.obligation = n.safety;

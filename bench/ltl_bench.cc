@@ -1,0 +1,238 @@
+// bench_ltl: translates every formula of the LTL suites (paper, robotics,
+// dac, families, random: one Spot-syntax formula per line in <suite>.ltl)
+// and prints, per suite, the total states and edges of our automata beside
+// the LTL2BA and Spot `ltl2tgba -B` sizes of reference.csv, the median and
+// maximum translation time, and whether the targets are met (states <= Spot
+// -B per suite, no formula over 1 s, median under 0.1 ms).
+//
+// Usage: bench_ltl [DIR] [--per-formula] [--repeat N]
+//   DIR defaults to $VRPC_LTL_BENCH_DIR, else the compiled-in path.
+//   --per-formula lists every formula where we have more states than Spot -B.
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "compiler/automata/translate.h"
+#include "compiler/ltl/formula.h"
+#include "compiler/ltl/print.h"
+
+namespace {
+
+using vrpc::ltl::Formula;
+
+/// A minimal Spot-syntax LTL parser (the benchmark must not depend on the
+/// spec front end): precedence from lowest: `<->` `->` (right), `xor`, `|`,
+/// `&`, `U R W M V` (right), unary `! X F G`.
+class MiniParser {
+ public:
+  explicit MiniParser(std::string_view s) : s_(s) {}
+  Formula parse() {
+    Formula f = equiv();
+    skip();
+    if (i_ != s_.size()) fail("trailing input");
+    return f;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) {
+    throw std::runtime_error(what + " at column " + std::to_string(i_ + 1) +
+                             " in: " + std::string(s_));
+  }
+  void skip() {
+    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
+  }
+  bool eat(std::string_view t) {
+    skip();
+    if (s_.substr(i_, t.size()) == t) {
+      // Do not split identifiers: `xor` must not be followed by a letter.
+      if (std::isalpha(static_cast<unsigned char>(t.back())) && i_ + t.size() < s_.size() &&
+          (std::isalnum(static_cast<unsigned char>(s_[i_ + t.size()])) || s_[i_ + t.size()] == '_'))
+        return false;
+      i_ += t.size();
+      return true;
+    }
+    return false;
+  }
+  Formula equiv() {
+    Formula a = xor_();
+    if (eat("<->")) return Formula::Equiv(a, equiv());
+    if (eat("->")) return Formula::Implies(a, equiv());
+    return a;
+  }
+  Formula xor_() {
+    Formula a = or_();
+    while (eat("xor") || eat("^")) a = Formula::Xor(a, or_());
+    return a;
+  }
+  Formula or_() {
+    Formula a = and_();
+    while (eat("||") || eat("|")) a = Formula::Or(a, and_());
+    return a;
+  }
+  Formula and_() {
+    Formula a = binary();
+    while (eat("&&") || eat("&")) a = Formula::And(a, binary());
+    return a;
+  }
+  Formula binary() {
+    Formula a = unary();
+    skip();
+    if (eat("U")) return Formula::U(a, binary());
+    if (eat("R") || eat("V")) return Formula::R(a, binary());
+    if (eat("W")) return Formula::W(a, binary());
+    if (eat("M")) return Formula::M(a, binary());
+    return a;
+  }
+  Formula unary() {
+    skip();
+    if (eat("!") || eat("~")) return Formula::Not(unary());
+    if (eat("[]")) return Formula::G(unary());
+    if (eat("<>")) return Formula::F(unary());
+    if (i_ < s_.size() && (s_[i_] == 'X' || s_[i_] == 'F' || s_[i_] == 'G')) {
+      // An operator unless it starts a longer identifier like `Foo` (Spot
+      // reads `Fp1` as F(p1), so only a following lowercase-ident is taken as
+      // the operand; uppercase runs are operator chains).
+      char op = s_[i_++];
+      Formula a = unary();
+      return op == 'X' ? Formula::X(a) : op == 'F' ? Formula::F(a) : Formula::G(a);
+    }
+    if (eat("(")) {
+      Formula a = equiv();
+      if (!eat(")")) fail("expected )");
+      return a;
+    }
+    if (eat("true") || eat("1")) return Formula::tt();
+    if (eat("false") || eat("0")) return Formula::ff();
+    std::size_t b = i_;
+    while (i_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[i_])) || s_[i_] == '_'))
+      ++i_;
+    if (b == i_) fail("expected a formula");
+    return Formula::ap(s_.substr(b, i_ - b));
+  }
+  std::string_view s_;
+  std::size_t i_ = 0;
+};
+
+struct Ref {
+  int ltl2ba_states = -1, ltl2ba_edges = -1, spot_states = -1, spot_edges = -1;
+};
+
+std::vector<std::string> read_lines(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::vector<std::string> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (!line.empty()) out.push_back(line);
+  }
+  return out;
+}
+
+int to_int(const std::string& s) {
+  return s.empty() ? -1 : std::stoi(s);
+}
+
+std::map<std::string, std::vector<Ref>> read_reference(const std::string& path) {
+  std::map<std::string, std::vector<Ref>> out;
+  auto lines = read_lines(path);
+  for (std::size_t k = 1; k < lines.size(); ++k) {
+    std::vector<std::string> cols;
+    std::size_t pos = 0;
+    for (int c = 0; c < 7; ++c) {
+      std::size_t comma = lines[k].find(',', pos);
+      if (comma == std::string::npos) break;
+      cols.push_back(lines[k].substr(pos, comma - pos));
+      pos = comma + 1;
+    }
+    if (cols.size() < 7) continue;
+    auto& v = out[cols[0]];
+    std::size_t idx = std::stoul(cols[1]);
+    if (v.size() <= idx) v.resize(idx + 1);
+    v[idx] = Ref{to_int(cols[2]), to_int(cols[3]), to_int(cols[4]), to_int(cols[5])};
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string dir = VRPC_LTL_BENCH_DIR;
+  if (const char* e = std::getenv("VRPC_LTL_BENCH_DIR")) dir = e;
+  bool per_formula = false;
+  int repeat = 5;
+  for (int i = 1; i < argc; ++i) {
+    std::string a = argv[i];
+    if (a == "--per-formula")
+      per_formula = true;
+    else if (a == "--repeat" && i + 1 < argc)
+      repeat = std::max(1, std::atoi(argv[++i]));
+    else
+      dir = a;
+  }
+  auto ref = read_reference(dir + "/reference.csv");
+  const char* suites[] = {"paper", "robotics", "dac", "families", "random"};
+  std::printf("%-9s %4s | %7s %7s | %7s %7s | %7s %7s | %9s %9s | %s\n", "suite", "n", "states",
+              "edges", "ltl2ba", "edges", "spot-B", "edges", "median_ms", "max_ms", "target");
+  bool all_met = true;
+  std::vector<std::string> bigger;
+  for (const char* suite : suites) {
+    auto formulas = read_lines(dir + "/" + suite + ".ltl");
+    const auto& r = ref[suite];
+    long st = 0, ed = 0, l2s = 0, l2e = 0, sps = 0, spe = 0, st70 = 0, sps70 = 0;
+    std::vector<double> times;
+    for (std::size_t k = 0; k < formulas.size(); ++k) {
+      Formula f = MiniParser(formulas[k]).parse();
+      double best = 1e100;
+      vrpc::automata::Nba a;
+      for (int rep = 0; rep < repeat; ++rep) {
+        auto t0 = std::chrono::steady_clock::now();
+        a = vrpc::automata::translate(f);
+        auto t1 = std::chrono::steady_clock::now();
+        best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
+        if (best > 200) break;
+      }
+      times.push_back(best);
+      long s = static_cast<long>(a.num_states()), e = static_cast<long>(a.num_edges());
+      st += s;
+      ed += e;
+      Ref rf = k < r.size() ? r[k] : Ref{};
+      if (rf.spot_states >= 0) sps += rf.spot_states, spe += rf.spot_edges;
+      if (rf.ltl2ba_states >= 0) {
+        l2s += rf.ltl2ba_states, l2e += rf.ltl2ba_edges;
+        st70 += s;
+        if (rf.spot_states >= 0) sps70 += rf.spot_states;
+      }
+      if (per_formula && rf.spot_states >= 0 && s > rf.spot_states)
+        bigger.push_back(std::string(suite) + "[" + std::to_string(k) + "] ours " +
+                         std::to_string(s) + " spot " + std::to_string(rf.spot_states) + ": " +
+                         formulas[k]);
+    }
+    std::vector<double> sorted = times;
+    std::sort(sorted.begin(), sorted.end());
+    double median = sorted.empty() ? 0 : sorted[sorted.size() / 2];
+    double mx = sorted.empty() ? 0 : sorted.back();
+    bool met = st <= sps && mx < 1000 && median < 0.1;
+    std::string note = met ? "met" : "NOT met";
+    if (std::string(suite) == "robotics") {
+      bool met70 = st70 <= sps70;
+      note += " (all " + std::to_string(formulas.size()) + ": " + std::to_string(st) + " vs " +
+              std::to_string(sps) + "; on the " + std::to_string(r.size() - 2) +
+              " with LTL2BA values: " + std::to_string(st70) + " vs " + std::to_string(sps70) +
+              (met70 ? " met)" : " NOT met)");
+    }
+    all_met = all_met && met;
+    std::printf("%-9s %4zu | %7ld %7ld | %7ld %7ld | %7ld %7ld | %9.4f %9.3f | %s\n", suite,
+                formulas.size(), st, ed, l2s, l2e, sps, spe, median, mx, note.c_str());
+  }
+  for (const auto& b : bigger) std::printf("%s\n", b.c_str());
+  return all_met ? 0 : 1;
+}

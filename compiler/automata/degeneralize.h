@@ -1,0 +1,21 @@
+// Degeneralization of a TGBA into a state-based Büchi automaton with
+// SCC-aware levels: Babiak, Badie, Duret-Lutz, Křetínský, Strejček,
+// "Compositional approach to suspension and other improvements to LTL
+// translation", SPIN 2013, and Spot's `degeneralize()`.
+#pragma once
+
+#include "compiler/automata/nba.h"
+#include "compiler/automata/tgba.h"
+
+namespace vrpc::automata {
+
+/// Returns a state-based Büchi automaton equivalent to `a`, whose marks must
+/// be confined to accepting SCCs (as after scc_filter). States are pairs
+/// (state of a, level in 0..num_sets); level num_sets is accepting. Within an
+/// accepting SCC the level advances over every consecutive set an edge
+/// carries ("skip levels"); entering an SCC reuses the level a state already
+/// has ("level cache"), or the accepting level when it has none; states of
+/// non-accepting SCCs get one copy.
+Nba degeneralize(const Tgba& a);
+
+}  // namespace vrpc::automata

@@ -1,0 +1,238 @@
+#include "compiler/automata/ltl_to_tgba.h"
+
+#include <cassert>
+#include <deque>
+#include <stdexcept>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "compiler/automata/bdd_dict.h"
+#include "compiler/ltl/print.h"
+#include "compiler/ltl/simplify.h"
+
+namespace vrpc::automata {
+
+namespace {
+
+using ltl::Formula;
+using ltl::Op;
+
+using Cube = std::vector<std::pair<int, bool>>;  // (var, positive)
+
+/// Minato–Morreale irredundant sum of products of the interval [lo, hi].
+bdd isop(const bdd& lo, const bdd& hi, std::vector<Cube>& cover) {
+  if (lo == bddfalse) return bddfalse;
+  if (hi == bddtrue) {
+    cover.emplace_back();
+    return bddtrue;
+  }
+  int vl = lo == bddtrue ? INT32_MAX : bdd_var2level(bdd_var(lo));
+  int vh = hi == bddfalse ? INT32_MAX : bdd_var2level(bdd_var(hi));
+  int var = bdd_level2var(std::min(vl, vh));
+  bdd x = bdd_ithvar(var), nx = bdd_nithvar(var);
+  bdd l0 = bdd_restrict(lo, nx), l1 = bdd_restrict(lo, x);
+  bdd h0 = bdd_restrict(hi, nx), h1 = bdd_restrict(hi, x);
+  std::vector<Cube> c0, c1, cs;
+  bdd r0 = isop(l0 & !h1, h0, c0);
+  bdd r1 = isop(l1 & !h0, h1, c1);
+  bdd rs = isop((l0 & !r0) | (l1 & !r1), h0 & h1, cs);
+  for (Cube& c : c0) c.emplace_back(var, false), cover.push_back(std::move(c));
+  for (Cube& c : c1) c.emplace_back(var, true), cover.push_back(std::move(c));
+  for (Cube& c : cs) cover.push_back(std::move(c));
+  return (nx & r0) | (x & r1) | rs;
+}
+
+class Translator {
+ public:
+  Translator(Formula f, bool simplify_states) : simplify_states_(simplify_states) {
+    aps_ = ltl::atomic_propositions(f);
+    for (Formula ap : aps_) bdd_var(ap);
+    base_ = bdd_num_ap_vars();
+    root_ = f;
+  }
+
+  Tgba run() {
+    Tgba t;
+    t.aps = aps_;
+    std::deque<StateId> todo;
+    t.initial = state_of(t, root_, todo);
+    struct Raw {
+      StateId src, dst;
+      bdd guard;
+      Marks promised;
+    };
+    std::vector<Raw> raws;
+    while (!todo.empty()) {
+      StateId s = todo.front();
+      todo.pop_front();
+      Formula sf = state_formula_[s];
+      bdd expansion = tr(sf);
+      std::vector<Cube> cubes;
+      isop(expansion, expansion, cubes);
+      for (const Cube& c : cubes) {
+        bdd guard = bddtrue;
+        std::vector<Formula> next;
+        Marks promised = 0;
+        for (auto [v, pos] : c) {
+          if (v < base_) {
+            guard &= pos ? bdd_ithvar(v) : bdd_nithvar(v);
+            continue;
+          }
+          assert(pos);
+          const Scratch& sc = scratch_[v - base_];
+          if (sc.is_promise)
+            promised |= Marks{1} << sc.promise_index;
+          else
+            next.push_back(sc.f);
+        }
+        Formula dst = Formula::And(std::move(next));
+        if (dst.is_ff()) continue;
+        StateId d = state_of(t, dst, todo);
+        raws.push_back({s, d, guard, promised});
+      }
+    }
+    t.num_sets = static_cast<unsigned>(promises_.size());
+    const Marks all = t.all_sets();
+    for (const Raw& r : raws) t.add_edge(r.src, r.dst, r.guard, all & ~r.promised);
+    // Remove letters of edges dominated by an edge to the same state with
+    // more marks.
+    for (auto& edges : t.out) {
+      for (TgbaEdge& e : edges)
+        for (const TgbaEdge& o : edges)
+          if (&o != &e && o.dst == e.dst && (o.acc & e.acc) == e.acc && o.acc != e.acc)
+            e.guard -= o.guard;
+      std::erase_if(edges, [](const TgbaEdge& e) { return e.guard == bddfalse; });
+    }
+    return t;
+  }
+
+ private:
+  struct Scratch {
+    bool is_promise;
+    Formula f;
+    unsigned promise_index;
+  };
+
+  StateId state_of(Tgba& t, Formula f, std::deque<StateId>& todo) {
+    auto it = state_id_.find(f);
+    if (it != state_id_.end()) return it->second;
+    // Symbolic merge: formulas with the same expansion have the same edges
+    // and marks, hence the same language.
+    int key = simplify_states_ ? tr(f).id() : -1 - static_cast<int>(state_formula_.size());
+    if (auto jt = state_of_tr_.find(key); jt != state_of_tr_.end()) {
+      state_id_.emplace(f, jt->second);
+      return jt->second;
+    }
+    StateId s = t.add_state();
+    t.names.push_back(ltl::to_string(f));
+    state_id_.emplace(f, s);
+    state_of_tr_.emplace(key, s);
+    state_formula_.push_back(f);
+    todo.push_back(s);
+    return s;
+  }
+
+  int new_scratch(Scratch sc) {
+    int v = base_ + static_cast<int>(scratch_.size());
+    if (v >= bdd_varnum()) bdd_extvarnum(std::max(16, bdd_varnum() / 2));
+    scratch_.push_back(sc);
+    return v;
+  }
+
+  bdd next_var(Formula f) {
+    auto it = next_.find(f);
+    if (it != next_.end()) return bdd_ithvar(it->second);
+    int v = new_scratch({false, f, 0});
+    next_.emplace(f, v);
+    return bdd_ithvar(v);
+  }
+
+  bdd promise_var(Formula f) {
+    auto it = promise_.find(f);
+    if (it != promise_.end()) return bdd_ithvar(it->second);
+    if (promises_.size() >= 64)
+      throw std::length_error("LTL translation: more than 64 eventualities in " +
+                              ltl::to_string(root_));
+    int v = new_scratch({true, f, static_cast<unsigned>(promises_.size())});
+    promises_.push_back(f);
+    promise_.emplace(f, v);
+    return bdd_ithvar(v);
+  }
+
+  bdd tr(Formula f) {
+    auto it = tr_.find(f);
+    if (it != tr_.end()) return it->second;
+    bdd r;
+    switch (f.kind()) {
+      case Op::kTrue:
+        r = bddtrue;
+        break;
+      case Op::kFalse:
+        r = bddfalse;
+        break;
+      case Op::kAp:
+        r = bdd_of_ap(f);
+        break;
+      case Op::kNot:
+        if (f[0].kind() != Op::kAp)
+          throw std::invalid_argument("ltl_to_tgba: formula not in NNF: " + ltl::to_string(f));
+        r = !bdd_of_ap(f[0]);
+        break;
+      case Op::kX:
+        r = next_var(f[0]);
+        break;
+      case Op::kF:
+        r = tr(f[0]) | (next_var(f) & promise_var(f[0]));
+        break;
+      case Op::kG:
+        r = tr(f[0]) & next_var(f);
+        break;
+      case Op::kAnd:
+        r = bddtrue;
+        for (std::size_t i = 0; i < f.size(); ++i) r &= tr(f[i]);
+        break;
+      case Op::kOr:
+        r = bddfalse;
+        for (std::size_t i = 0; i < f.size(); ++i) r |= tr(f[i]);
+        break;
+      case Op::kU:
+        r = tr(f[1]) | (tr(f[0]) & next_var(f) & promise_var(f[1]));
+        break;
+      case Op::kW:
+        r = tr(f[1]) | (tr(f[0]) & next_var(f));
+        break;
+      case Op::kR:
+        r = tr(f[1]) & (tr(f[0]) | next_var(f));
+        break;
+      case Op::kM:
+        r = tr(f[1]) & (tr(f[0]) | (next_var(f) & promise_var(f[0])));
+        break;
+      default:
+        throw std::invalid_argument("ltl_to_tgba: formula not in NNF: " + ltl::to_string(f));
+    }
+    tr_.emplace(f, r);
+    return r;
+  }
+
+  bool simplify_states_;
+  Formula root_;
+  std::vector<Formula> aps_;
+  int base_ = 0;
+  std::vector<Scratch> scratch_;
+  std::unordered_map<Formula, int> next_, promise_;
+  std::vector<Formula> promises_;
+  std::unordered_map<Formula, bdd> tr_;
+  std::unordered_map<Formula, StateId> state_id_;
+  std::unordered_map<int, StateId> state_of_tr_;  // expansion BDD id -> state
+  std::vector<Formula> state_formula_;
+};
+
+}  // namespace
+
+Tgba ltl_to_tgba(Formula f, bool simplify_states) {
+  ensure_bdd_init();
+  return Translator(f, simplify_states).run();
+}
+
+}  // namespace vrpc::automata

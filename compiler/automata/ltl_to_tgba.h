@@ -1,0 +1,29 @@
+// LTL -> TGBA by symbolic tableau expansion: Couvreur, "On-the-fly
+// verification of linear temporal logic", FM 1999, as implemented in Spot's
+// `ltl_to_tgba_fm` (Duret-Lutz & Poitrenaud, "SPOT: an extensible model
+// checking library using transition-based generalized Büchi automata",
+// MASCOTS 2004).
+#pragma once
+
+#include "compiler/automata/tgba.h"
+#include "compiler/ltl/formula.h"
+
+namespace vrpc::automata {
+
+/// Translates an NNF formula `f` into a TGBA accepting exactly its models.
+/// States are formulas (each a conjunction of obligations; states with the
+/// same expansion BDD are merged, Spot's "symbolic merge" — rewriting
+/// destination formulas semantically would be unsound with transition
+/// acceptance, since a dropped implied eventuality stops being tracked by
+/// its promise); the expansion of a state
+/// is a BDD over the propositions, one "next" variable per X-obligation and
+/// one "promise" variable per eventuality `b` of `a U b` / `F b` (`a` of
+/// `a M b`); each cube of its irredundant sum of products is an edge. There
+/// is one acceptance set per eventuality: an edge is in it unless it
+/// postpones the eventuality. Edges into the same state whose marks are
+/// included in another's lose the letters of the bigger one. When
+/// `merge_states` is false, only syntactically equal formulas merge (for
+/// testing). Throws std::length_error above 64 eventualities.
+Tgba ltl_to_tgba(ltl::Formula f, bool merge_states = true);
+
+}  // namespace vrpc::automata

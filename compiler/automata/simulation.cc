@@ -1,0 +1,103 @@
+#include "compiler/automata/simulation.h"
+
+#include <unordered_map>
+
+#include "compiler/automata/bdd_dict.h"
+
+namespace vrpc::automata {
+
+Tgba direct_simulation(const Tgba& a) {
+  const std::size_t n = a.num_states();
+  if (n == 0) return a;
+  const unsigned k = a.num_sets;
+  const int base = bdd_num_ap_vars();
+  auto need_vars = [&](std::size_t count) {
+    int want = base + static_cast<int>(count);
+    if (want > bdd_varnum()) bdd_extvarnum(want - bdd_varnum());
+  };
+  auto mark_var = [&](unsigned j) { return base + static_cast<int>(j); };
+  auto class_var = [&](std::size_t c) { return base + static_cast<int>(k + c); };
+
+  // Per edge, the part of its signature term not depending on classes.
+  need_vars(k);
+  std::vector<std::vector<bdd>> edge_term(n);
+  for (StateId s = 0; s < n; ++s)
+    for (const TgbaEdge& e : a.out[s]) {
+      bdd t = e.guard;
+      for (unsigned j = 0; j < k; ++j)
+        if (!(e.acc >> j & 1)) t &= bdd_nithvar(mark_var(j));
+      edge_term[s].push_back(t);
+    }
+
+  std::vector<std::size_t> cls(n, 0);
+  std::size_t num_classes = 1;
+  // sim[i][j]: class j simulates class i.
+  std::vector<std::vector<bool>> sim(1, std::vector<bool>(1, true));
+  std::vector<bdd> sig(n);
+  for (;;) {
+    need_vars(k + num_classes);
+    std::vector<bdd> rel(num_classes, bddtrue);
+    for (std::size_t i = 0; i < num_classes; ++i)
+      for (std::size_t j = 0; j < num_classes; ++j)
+        if (sim[i][j]) rel[i] &= bdd_ithvar(class_var(j));
+    for (StateId s = 0; s < n; ++s) {
+      bdd g = bddfalse;
+      for (std::size_t i = 0; i < a.out[s].size(); ++i)
+        g |= edge_term[s][i] & rel[cls[a.out[s][i].dst]];
+      sig[s] = g;
+    }
+    std::unordered_map<int, std::size_t> class_of_sig;
+    std::vector<bdd> class_sig;
+    std::vector<std::size_t> ncls(n);
+    for (StateId s = 0; s < n; ++s) {
+      auto [it, fresh] = class_of_sig.emplace(sig[s].id(), class_sig.size());
+      if (fresh) class_sig.push_back(sig[s]);
+      ncls[s] = it->second;
+    }
+    const std::size_t nc = class_sig.size();
+    std::vector<std::vector<bool>> nsim(nc, std::vector<bool>(nc, false));
+    for (std::size_t i = 0; i < nc; ++i)
+      for (std::size_t j = 0; j < nc; ++j)
+        nsim[i][j] = i == j || bdd_imp(class_sig[i], class_sig[j]) == bddtrue;
+    // The class numbering follows the state order, so an unchanged
+    // partition gives identical vectors.
+    bool stable = nc == num_classes && ncls == cls && nsim == sim;
+    cls = std::move(ncls);
+    sim = std::move(nsim);
+    num_classes = nc;
+    if (stable) break;
+  }
+
+  // Quotient: each class takes the edges of its first state.
+  std::vector<StateId> rep(num_classes, UINT32_MAX);
+  for (StateId s = 0; s < n; ++s)
+    if (rep[cls[s]] == UINT32_MAX) rep[cls[s]] = s;
+  Tgba r;
+  r.aps = a.aps;
+  r.num_sets = k;
+  r.out.resize(num_classes);
+  if (!a.names.empty())
+    for (std::size_t c = 0; c < num_classes; ++c) r.names.push_back(a.names[rep[c]]);
+  r.initial = static_cast<StateId>(cls[a.initial]);
+  for (std::size_t c = 0; c < num_classes; ++c) {
+    for (const TgbaEdge& e : a.out[rep[c]])
+      r.add_edge(static_cast<StateId>(c), static_cast<StateId>(cls[e.dst]), e.guard, e.acc);
+    auto& edges = r.out[c];
+    std::vector<bdd> pruned;
+    for (const TgbaEdge& e : edges) {
+      bdd g = e.guard;
+      for (const TgbaEdge& o : edges) {
+        if (&o == &e || (o.acc & e.acc) != e.acc) continue;
+        bool dominated =
+            (o.dst != e.dst && sim[e.dst][o.dst]) || (o.dst == e.dst && o.acc != e.acc);
+        if (dominated) g -= o.guard;
+      }
+      pruned.push_back(g);
+    }
+    for (std::size_t i = 0; i < edges.size(); ++i) edges[i].guard = pruned[i];
+    std::erase_if(edges, [](const TgbaEdge& e) { return e.guard == bddfalse; });
+  }
+  return r;
+}
+
+}  // namespace vrpc::automata

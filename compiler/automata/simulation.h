@@ -1,0 +1,20 @@
+// Direct-simulation reduction of a TGBA (state-based Büchi automata are the
+// one-set case, see tgba_of_nba): Somenzi & Bloem, "Efficient Büchi automata
+// from LTL formulae", CAV 2000; Etessami & Holzmann, CONCUR 2000; signature
+// refinement with BDDs as in Spot's `simulation()` (Babiak et al., TACAS 2012).
+#pragma once
+
+#include "compiler/automata/tgba.h"
+
+namespace vrpc::automata {
+
+/// Quotients `a` by direct-simulation equivalence and prunes "little
+/// brothers": an edge s -σ-> d is dropped on the letters where s also has an
+/// edge to d' with d strictly simulated by d' and at least the same marks.
+/// The result accepts the same language. States t simulates s when every
+/// edge of s is matched by an edge of t on the same letters, with a superset
+/// of the marks, to a state simulating the destination (greatest fixpoint,
+/// computed by iterative signature refinement).
+Tgba direct_simulation(const Tgba& a);
+
+}  // namespace vrpc::automata

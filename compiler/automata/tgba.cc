@@ -1,0 +1,157 @@
+#include "compiler/automata/tgba.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace vrpc::automata {
+
+StateId Tgba::add_state() {
+  out.emplace_back();
+  return static_cast<StateId>(out.size() - 1);
+}
+
+void Tgba::add_edge(StateId src, StateId dst, const bdd& guard, Marks acc) {
+  if (guard == bddfalse) return;
+  for (TgbaEdge& e : out.at(src))
+    if (e.dst == dst && e.acc == acc) {
+      e.guard |= guard;
+      return;
+    }
+  out[src].push_back(TgbaEdge{dst, guard, acc});
+}
+
+Tgba tgba_of_nba(const Nba& a) {
+  Tgba t;
+  t.aps = a.aps;
+  t.num_sets = 1;
+  t.initial = a.initial;
+  t.out.resize(a.num_states());
+  t.names = a.names;
+  for (StateId s = 0; s < a.num_states(); ++s)
+    for (const NbaEdge& e : a.out[s])
+      t.out[s].push_back(TgbaEdge{e.dst, e.guard, a.accepting[s] ? Marks{1} : 0});
+  return t;
+}
+
+Nba nba_of_state_based_tgba(const Tgba& a) {
+  assert(a.num_sets <= 1);
+  Nba n;
+  n.aps = a.aps;
+  n.initial = a.initial;
+  n.names = a.names;
+  for (StateId s = 0; s < a.num_states(); ++s) {
+    bool acc = a.num_sets == 0;
+    for (const TgbaEdge& e : a.out[s]) acc = acc || (e.acc & 1);
+    n.add_state(acc);
+  }
+  for (StateId s = 0; s < a.num_states(); ++s)
+    for (const TgbaEdge& e : a.out[s]) n.add_edge(s, e.dst, e.guard);
+  return n;
+}
+
+SccInfo compute_sccs(const Tgba& a) {
+  const std::size_t n = a.num_states();
+  SccInfo info;
+  info.scc_of.assign(n, -1);
+  std::vector<int> index(n, -1), low(n, 0);
+  std::vector<bool> on_stack(n, false);
+  std::vector<StateId> stack;
+  struct Frame {
+    StateId s;
+    std::size_t next;
+  };
+  std::vector<Frame> call;
+  int counter = 0;
+  if (n == 0) return info;
+  auto push = [&](StateId s) {
+    index[s] = low[s] = counter++;
+    stack.push_back(s);
+    on_stack[s] = true;
+    call.push_back({s, 0});
+  };
+  push(a.initial);
+  while (!call.empty()) {
+    Frame& fr = call.back();
+    StateId s = fr.s;
+    if (fr.next < a.out[s].size()) {
+      StateId d = a.out[s][fr.next++].dst;
+      if (index[d] < 0)
+        push(d);
+      else if (on_stack[d])
+        low[s] = std::min(low[s], index[d]);
+      continue;
+    }
+    call.pop_back();
+    if (!call.empty()) low[call.back().s] = std::min(low[call.back().s], low[s]);
+    if (low[s] == index[s]) {
+      int id = info.count++;
+      StateId x;
+      do {
+        x = stack.back();
+        stack.pop_back();
+        on_stack[x] = false;
+        info.scc_of[x] = id;
+      } while (x != s);
+    }
+  }
+  info.marks.assign(info.count, 0);
+  info.has_cycle.assign(info.count, false);
+  for (StateId s = 0; s < n; ++s) {
+    if (info.scc_of[s] < 0) continue;
+    for (const TgbaEdge& e : a.out[s])
+      if (info.scc_of[e.dst] == info.scc_of[s]) {
+        info.has_cycle[info.scc_of[s]] = true;
+        info.marks[info.scc_of[s]] |= e.acc;
+      }
+  }
+  return info;
+}
+
+Tgba scc_filter(const Tgba& a) {
+  SccInfo info = compute_sccs(a);
+  const Marks all = a.all_sets();
+  // useful[c]: component c can reach an accepting component. Components are
+  // numbered in reverse topological order, so successors come first.
+  std::vector<bool> useful(info.count, false), accepting(info.count, false);
+  std::vector<std::vector<StateId>> members(info.count);
+  for (StateId s = 0; s < a.num_states(); ++s)
+    if (info.scc_of[s] >= 0) members[info.scc_of[s]].push_back(s);
+  for (int c = 0; c < info.count; ++c) {
+    accepting[c] = info.has_cycle[c] && (info.marks[c] & all) == all;
+    bool u = accepting[c];
+    for (StateId s : members[c])
+      for (const TgbaEdge& e : a.out[s])
+        if (info.scc_of[e.dst] != c && useful[info.scc_of[e.dst]]) u = true;
+    useful[c] = u;
+  }
+  Tgba r;
+  r.aps = a.aps;
+  r.num_sets = a.num_sets;
+  std::vector<StateId> map(a.num_states(), UINT32_MAX);
+  // Keep the original order of the kept states (deterministic output).
+  for (StateId s = 0; s < a.num_states(); ++s)
+    if (info.scc_of[s] >= 0 && useful[info.scc_of[s]]) {
+      map[s] = r.add_state();
+      if (!a.names.empty()) r.names.push_back(a.names[s]);
+    }
+  if (map[a.initial] == UINT32_MAX) {
+    r.out.clear();
+    r.names.clear();
+    r.initial = r.add_state();
+    if (!a.names.empty()) r.names.push_back("0");
+    return r;
+  }
+  r.initial = map[a.initial];
+  for (StateId s = 0; s < a.num_states(); ++s) {
+    if (map[s] == UINT32_MAX) continue;
+    int c = info.scc_of[s];
+    for (const TgbaEdge& e : a.out[s]) {
+      if (map[e.dst] == UINT32_MAX) continue;
+      Marks m = (accepting[c] && info.scc_of[e.dst] == c) ? e.acc : 0;
+      r.add_edge(map[s], map[e.dst], e.guard, m);
+    }
+  }
+  return r;
+}
+
+}  // namespace vrpc::automata

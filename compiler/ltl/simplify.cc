@@ -1,0 +1,481 @@
+#include "compiler/ltl/simplify.h"
+
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace vrpc::ltl {
+
+namespace {
+
+using F = Formula;
+
+struct PairHash {
+  std::size_t operator()(const std::pair<std::uint32_t, std::uint32_t>& p) const noexcept {
+    return (static_cast<std::size_t>(p.first) << 32) ^ p.second;
+  }
+};
+
+/// Memo tables; thread_local so concurrent translations do not race.
+struct Memo {
+  std::unordered_map<Formula, Formula> pos, neg, simp;
+  std::unordered_map<std::pair<std::uint32_t, std::uint32_t>, bool, PairHash> imp;
+};
+
+Memo& memo() {
+  thread_local Memo m;
+  return m;
+}
+
+F nnf_rec(F f, bool negated);
+
+F nnf_rec(F f, bool neg) {
+  auto& table = neg ? memo().neg : memo().pos;
+  if (auto it = table.find(f); it != table.end()) return it->second;
+  F r;
+  switch (f.kind()) {
+    case Op::kTrue:
+      r = neg ? F::ff() : F::tt();
+      break;
+    case Op::kFalse:
+      r = neg ? F::tt() : F::ff();
+      break;
+    case Op::kAp:
+      r = neg ? F::Not(f) : f;
+      break;
+    case Op::kNot:
+      r = nnf_rec(f[0], !neg);
+      break;
+    case Op::kX:
+      r = F::X(nnf_rec(f[0], neg));
+      break;
+    case Op::kF:
+      r = neg ? F::G(nnf_rec(f[0], true)) : F::F(nnf_rec(f[0], false));
+      break;
+    case Op::kG:
+      r = neg ? F::F(nnf_rec(f[0], true)) : F::G(nnf_rec(f[0], false));
+      break;
+    case Op::kAnd:
+    case Op::kOr: {
+      std::vector<F> kids;
+      for (std::size_t i = 0; i < f.size(); ++i) kids.push_back(nnf_rec(f[i], neg));
+      r = ((f.kind() == Op::kAnd) != neg) ? F::And(std::move(kids)) : F::Or(std::move(kids));
+      break;
+    }
+    case Op::kXor:
+    case Op::kEquiv: {
+      // a <-> b = (a & b) | (!a & !b);  !(a <-> b) = a xor b = (a & !b) | (!a & b).
+      bool equiv = (f.kind() == Op::kEquiv) != neg;
+      F a = nnf_rec(f[0], false), na = nnf_rec(f[0], true);
+      F b = nnf_rec(f[1], false), nb = nnf_rec(f[1], true);
+      r = equiv ? F::Or(F::And(a, b), F::And(na, nb)) : F::Or(F::And(a, nb), F::And(na, b));
+      break;
+    }
+    case Op::kImplies:
+      r = neg ? F::And(nnf_rec(f[0], false), nnf_rec(f[1], true))
+              : F::Or(nnf_rec(f[0], true), nnf_rec(f[1], false));
+      break;
+    case Op::kU:
+      r = neg ? F::R(nnf_rec(f[0], true), nnf_rec(f[1], true))
+              : F::U(nnf_rec(f[0], false), nnf_rec(f[1], false));
+      break;
+    case Op::kR:
+      r = neg ? F::U(nnf_rec(f[0], true), nnf_rec(f[1], true))
+              : F::R(nnf_rec(f[0], false), nnf_rec(f[1], false));
+      break;
+    case Op::kW:
+      r = neg ? F::M(nnf_rec(f[0], true), nnf_rec(f[1], true))
+              : F::W(nnf_rec(f[0], false), nnf_rec(f[1], false));
+      break;
+    case Op::kM:
+      r = neg ? F::W(nnf_rec(f[0], true), nnf_rec(f[1], true))
+              : F::M(nnf_rec(f[0], false), nnf_rec(f[1], false));
+      break;
+  }
+  table.emplace(f, r);
+  return r;
+}
+
+bool imp(F f, F g);
+
+bool any_kid_implies(F f, F g) {
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (imp(f[i], g)) return true;
+  return false;
+}
+
+bool imp_uncached(F f, F g) {
+  // Exact decompositions.
+  if (g.kind() == Op::kAnd) {
+    for (std::size_t i = 0; i < g.size(); ++i)
+      if (!imp(f, g[i])) return false;
+    return true;
+  }
+  if (f.kind() == Op::kOr) {
+    for (std::size_t i = 0; i < f.size(); ++i)
+      if (!imp(f[i], g)) return false;
+    return true;
+  }
+  if (f.kind() == Op::kAnd && any_kid_implies(f, g)) return true;
+  if (g.kind() == Op::kOr) {
+    for (std::size_t i = 0; i < g.size(); ++i)
+      if (imp(f, g[i])) return true;
+  }
+  // Rules on the right-hand side.
+  switch (g.kind()) {
+    case Op::kF:
+      if (imp(f, g[0])) return true;
+      if (f.kind() == Op::kF && imp(f[0], g[0])) return true;
+      if (f.kind() == Op::kX && imp(f[0], g)) return true;
+      if (f.kind() == Op::kU && imp(f[1], g)) return true;
+      if (f.kind() == Op::kM && imp(f[0], g)) return true;
+      break;
+    case Op::kG:
+      if (f.kind() == Op::kG && imp(f[0], g[0])) return true;
+      if (f.is_universal() && imp(f, g[0])) return true;
+      break;
+    case Op::kX:
+      if (f.kind() == Op::kX && imp(f[0], g[0])) return true;
+      if (f.is_universal() && imp(f, g[0])) return true;
+      break;
+    case Op::kU:
+      if (imp(f, g[1])) return true;
+      if (f.kind() == Op::kU && imp(f[0], g[0]) && imp(f[1], g[1])) return true;
+      break;
+    case Op::kW:
+      if (imp(f, g[1])) return true;
+      if ((f.kind() == Op::kU || f.kind() == Op::kW) && imp(f[0], g[0]) && imp(f[1], g[1]))
+        return true;
+      if (f.is_universal() && imp(f, g[0])) return true;
+      break;
+    case Op::kR:
+      if (imp(f, g[0]) && imp(f, g[1])) return true;
+      if (f.is_universal() && imp(f, g[1])) return true;
+      if ((f.kind() == Op::kR || f.kind() == Op::kM) && imp(f[0], g[0]) && imp(f[1], g[1]))
+        return true;
+      break;
+    case Op::kM:
+      if (imp(f, g[0]) && imp(f, g[1])) return true;
+      if (f.kind() == Op::kM && imp(f[0], g[0]) && imp(f[1], g[1])) return true;
+      break;
+    default:
+      break;
+  }
+  // Rules on the left-hand side.
+  switch (f.kind()) {
+    case Op::kG:
+      return imp(f[0], g);
+    case Op::kU:
+    case Op::kW:
+      return imp(f[0], g) && imp(f[1], g);
+    case Op::kR:
+    case Op::kM:
+      return imp(f[1], g);
+    case Op::kF:
+      return g.is_eventual() && imp(f[0], g);
+    case Op::kX:
+      return g.is_eventual() && imp(f[0], g);
+    default:
+      return false;
+  }
+}
+
+bool imp(F f, F g) {
+  if (f == g || f.is_ff() || g.is_tt()) return true;
+  if (f.is_tt() || g.is_ff()) return false;
+  if (f.is_literal() && g.is_literal()) return false;
+  auto key = std::make_pair(f.id(), g.id());
+  auto& table = memo().imp;
+  if (auto it = table.find(key); it != table.end()) return it->second;
+  table.emplace(key, false);  // guards against cycles (none expected)
+  bool r = imp_uncached(f, g);
+  table[key] = r;
+  return r;
+}
+
+bool suspendable(F f) {
+  return f.is_eventual() && f.is_universal();
+}
+
+// Constructors that assume simplified operands.
+F s_and(std::vector<F> kids);
+F s_or(std::vector<F> kids);
+F s_F(F x);
+F s_G(F x);
+
+F s_X(F x) {
+  if (suspendable(x)) return x;
+  return F::X(x);
+}
+
+F s_F(F x) {
+  if (x.is_eventual()) return x;
+  switch (x.kind()) {
+    case Op::kU:
+      return s_F(x[1]);
+    case Op::kM:
+      return s_F(s_and({x[0], x[1]}));
+    case Op::kX:
+      return s_X(s_F(x[0]));
+    case Op::kOr: {
+      std::vector<F> keep, out;
+      for (F k : x.children()) (k.is_eventual() ? out : keep).push_back(k);
+      if (out.empty()) break;
+      out.push_back(s_F(F::Or(keep)));
+      return s_or(std::move(out));
+    }
+    case Op::kAnd: {
+      std::vector<F> keep, out;
+      for (F k : x.children()) (suspendable(k) ? out : keep).push_back(k);
+      if (out.empty()) break;
+      out.push_back(s_F(F::And(keep)));
+      return s_and(std::move(out));
+    }
+    default:
+      break;
+  }
+  return F::F(x);
+}
+
+F s_G(F x) {
+  if (x.is_universal()) return x;
+  switch (x.kind()) {
+    case Op::kR:
+      return s_G(x[1]);
+    case Op::kW:
+      return s_G(s_or({x[0], x[1]}));
+    case Op::kX:
+      return s_X(s_G(x[0]));
+    case Op::kAnd: {
+      std::vector<F> keep, out;
+      for (F k : x.children()) (k.is_universal() ? out : keep).push_back(k);
+      if (out.empty()) break;
+      out.push_back(s_G(F::And(keep)));
+      return s_and(std::move(out));
+    }
+    case Op::kOr: {
+      std::vector<F> keep, out;
+      for (F k : x.children()) (suspendable(k) ? out : keep).push_back(k);
+      if (out.empty()) break;
+      out.push_back(s_G(F::Or(keep)));
+      return s_or(std::move(out));
+    }
+    default:
+      break;
+  }
+  return F::G(x);
+}
+
+F s_U(F a, F b) {
+  if (b.is_eventual() || imp(a, b)) return b;
+  if (a.is_tt()) return s_F(b);
+  if (b.kind() == Op::kU && b[0] == a) return b;
+  if (a.kind() == Op::kX && b.kind() == Op::kX) return s_X(F::U(a[0], b[0]));
+  return F::U(a, b);
+}
+
+F s_R(F a, F b) {
+  if (b.is_universal() || imp(b, a)) return b;
+  if (a.is_ff()) return s_G(b);
+  if (b.kind() == Op::kR && b[0] == a) return b;
+  if (a.kind() == Op::kX && b.kind() == Op::kX) return s_X(F::R(a[0], b[0]));
+  return F::R(a, b);
+}
+
+F s_W(F a, F b) {
+  if (imp(a, b)) return b;
+  if (b.is_ff()) return s_G(a);
+  if (a.is_universal()) return s_or({a, b});
+  if (b.kind() == Op::kW && b[0] == a) return b;
+  if (a.kind() == Op::kX && b.kind() == Op::kX) return s_X(F::W(a[0], b[0]));
+  return F::W(a, b);
+}
+
+F s_M(F a, F b) {
+  if (imp(b, a)) return b;
+  if (b.is_tt()) return s_F(a);
+  if (b.kind() == Op::kM && b[0] == a) return b;
+  if (a.kind() == Op::kX && b.kind() == Op::kX) return s_X(F::M(a[0], b[0]));
+  return F::M(a, b);
+}
+
+/// Drops children made redundant by another child: for `&`, a child implied
+/// by a sibling; for `|`, a child implying a sibling. Returns the absorbing
+/// constant when a child contradicts (resp. complements) a sibling.
+F prune(Op op, F built) {
+  if (built.kind() != op) return built;
+  std::vector<F> kids = built.children();
+  const bool is_and = op == Op::kAnd;
+  std::vector<bool> dead(kids.size(), false);
+  for (std::size_t i = 0; i < kids.size(); ++i) {
+    for (std::size_t j = 0; j < kids.size(); ++j) {
+      if (i == j || dead[j]) continue;
+      if (is_and ? imp(kids[j], kids[i]) : imp(kids[i], kids[j])) {
+        dead[i] = true;
+        break;
+      }
+    }
+  }
+  std::vector<F> out;
+  for (std::size_t i = 0; i < kids.size(); ++i)
+    if (!dead[i]) out.push_back(kids[i]);
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (std::size_t j = i + 1; j < out.size(); ++j) {
+      if (is_and && imp(out[i], negate_nnf(out[j]))) return F::ff();
+      if (!is_and && imp(negate_nnf(out[i]), out[j])) return F::tt();
+    }
+  return is_and ? F::And(std::move(out)) : F::Or(std::move(out));
+}
+
+F s_and(std::vector<F> kids) {
+  F built = F::And(std::move(kids));
+  if (built.kind() != Op::kAnd) return built;
+  std::vector<F> rest, gs, xs, fgs;
+  for (F k : built.children()) {
+    if (k.kind() == Op::kF && k[0].kind() == Op::kG)
+      fgs.push_back(k[0][0]);
+    else if (k.kind() == Op::kG)
+      gs.push_back(k[0]);
+    else if (k.kind() == Op::kX)
+      xs.push_back(k[0]);
+    else
+      rest.push_back(k);
+  }
+  bool changed = false;
+  auto merge = [&](std::vector<F>& group, auto wrap) {
+    if (group.size() >= 2) {
+      changed = true;
+      rest.push_back(wrap(s_and(group)));
+    } else {
+      for (F g : group) rest.push_back(wrap(g));
+    }
+  };
+  merge(gs, [](F x) { return F::G(x); });
+  merge(xs, [](F x) { return F::X(x); });
+  merge(fgs, [](F x) { return F::F(F::G(x)); });
+  if (changed) {
+    // Rebuild the merged children through the simplifying constructors.
+    for (F& k : rest) {
+      if (k.kind() == Op::kG)
+        k = s_G(k[0]);
+      else if (k.kind() == Op::kX)
+        k = s_X(k[0]);
+      else if (k.kind() == Op::kF)
+        k = s_F(k[0]);
+    }
+    built = F::And(rest);
+    if (built.kind() != Op::kAnd) return built;
+  }
+  return prune(Op::kAnd, built);
+}
+
+F s_or(std::vector<F> kids) {
+  F built = F::Or(std::move(kids));
+  if (built.kind() != Op::kOr) return built;
+  std::vector<F> rest, fs, xs, gfs;
+  for (F k : built.children()) {
+    if (k.kind() == Op::kG && k[0].kind() == Op::kF)
+      gfs.push_back(k[0][0]);
+    else if (k.kind() == Op::kF)
+      fs.push_back(k[0]);
+    else if (k.kind() == Op::kX)
+      xs.push_back(k[0]);
+    else
+      rest.push_back(k);
+  }
+  bool changed = false;
+  auto merge = [&](std::vector<F>& group, auto wrap) {
+    if (group.size() >= 2) {
+      changed = true;
+      rest.push_back(wrap(s_or(group)));
+    } else {
+      for (F g : group) rest.push_back(wrap(g));
+    }
+  };
+  merge(fs, [](F x) { return F::F(x); });
+  merge(xs, [](F x) { return F::X(x); });
+  merge(gfs, [](F x) { return F::G(F::F(x)); });
+  if (changed) {
+    for (F& k : rest) {
+      if (k.kind() == Op::kG)
+        k = s_G(k[0]);
+      else if (k.kind() == Op::kX)
+        k = s_X(k[0]);
+      else if (k.kind() == Op::kF)
+        k = s_F(k[0]);
+    }
+    built = F::Or(rest);
+    if (built.kind() != Op::kOr) return built;
+  }
+  return prune(Op::kOr, built);
+}
+
+F simp_rec(F f) {
+  auto& table = memo().simp;
+  if (auto it = table.find(f); it != table.end()) return it->second;
+  F r;
+  switch (f.kind()) {
+    case Op::kTrue:
+    case Op::kFalse:
+    case Op::kAp:
+      r = f;
+      break;
+    case Op::kNot:
+      r = f;
+      break;  // NNF: only literals are negated
+    case Op::kX:
+      r = s_X(simp_rec(f[0]));
+      break;
+    case Op::kF:
+      r = s_F(simp_rec(f[0]));
+      break;
+    case Op::kG:
+      r = s_G(simp_rec(f[0]));
+      break;
+    case Op::kAnd:
+    case Op::kOr: {
+      std::vector<F> kids;
+      for (F k : f.children()) kids.push_back(simp_rec(k));
+      r = f.kind() == Op::kAnd ? s_and(std::move(kids)) : s_or(std::move(kids));
+      break;
+    }
+    case Op::kU:
+      r = s_U(simp_rec(f[0]), simp_rec(f[1]));
+      break;
+    case Op::kR:
+      r = s_R(simp_rec(f[0]), simp_rec(f[1]));
+      break;
+    case Op::kW:
+      r = s_W(simp_rec(f[0]), simp_rec(f[1]));
+      break;
+    case Op::kM:
+      r = s_M(simp_rec(f[0]), simp_rec(f[1]));
+      break;
+    default:
+      r = f;
+      break;  // not reached on NNF input
+  }
+  table.emplace(f, r);
+  return r;
+}
+
+}  // namespace
+
+Formula nnf(Formula f) {
+  return nnf_rec(f, false);
+}
+Formula negate_nnf(Formula f) {
+  return nnf_rec(f, true);
+}
+bool syntactic_implies(Formula f, Formula g) {
+  return imp(f, g);
+}
+
+Formula simplify(Formula f) {
+  Formula r = simp_rec(nnf(f));
+  // A second pass catches rewrites enabled by the first one.
+  Formula r2 = simp_rec(r);
+  return r2;
+}
+
+}  // namespace vrpc::ltl
