@@ -17,6 +17,7 @@ vrpc_test_dir(spec vrpc_spec)
 vrpc_test_dir(automata vrpc_automata vrpc_spec)
 vrpc_test_dir(verify vrpc_verify vrpc_automata vrpc_spec)
 vrpc_test_dir(cli vrpc_spec vrpc_automata)
+vrpc_test_dir(world vrpc_world)
 
 if(TARGET vrpc)
   add_subdirectory(cli)

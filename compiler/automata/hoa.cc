@@ -218,6 +218,17 @@ class Lexer {
   std::size_t pos_ = 0;
 };
 
+/// The proposition printed as `name`: an existing bound object
+/// (`doctor^{room_b | room_c}`) when one has that canonical name, else the
+/// plain proposition `name`.
+ltl::Formula proposition_named(const std::string& name) {
+  if (name.find("^{") != std::string::npos)
+    for (const ltl::Proposition* p : ltl::all_propositions())
+      if (p->is_bound_object() && p->name == name)
+        return ltl::Formula::object(p->object_class, p->binding);
+  return ltl::Formula::ap(name);
+}
+
 /// Thrown to stop parsing after the first syntax error (reported already).
 struct Stop {};
 
@@ -339,7 +350,7 @@ class Parser {
       } else if (h.text == "AP") {
         const Token& nt = peek();
         std::uint64_t n = expect_int("the number of propositions after 'AP:'");
-        while (peek().kind == Tok::kString) aps_.push_back(ltl::Formula::ap(take().text));
+        while (peek().kind == Tok::kString) aps_.push_back(proposition_named(take().text));
         if (aps_.size() != n)
           fail(nt, "'AP: " + nt.text + "' announces " + nt.text + " propositions but " +
                        std::to_string(aps_.size()) + " names follow");

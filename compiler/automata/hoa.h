@@ -38,10 +38,12 @@ struct HoaParse {
 /// the accepting transitions and is the accepting copy), `Acceptance: 0 t`
 /// (every state accepting) and `0 f` (none); several `Start:` lines (a fresh
 /// initial state with the union of their outgoing edges). APs are mapped to
-/// `ltl::Formula::ap(name)`. Anything else — generalized Büchi, co-Büchi,
-/// Rabin, parity, alternation (`&` in `Start:` or in a destination),
-/// implicit labels — is a located error saying what is supported. Unknown
-/// headers (`tool:`, `properties:`, ...) are skipped.
+/// `ltl::Formula::ap(name)`, except that a name equal to the canonical name
+/// of a bound object proposition created earlier in the process
+/// (`doctor^{room_b | room_c}`) maps to that proposition. Anything else — generalized Büchi,
+/// co-Büchi, Rabin, parity, alternation (`&` in `Start:` or in a destination), implicit labels — is
+/// a located error saying what is supported. Unknown headers (`tool:`, `properties:`, ...) are
+/// skipped.
 HoaParse parse_hoa(std::shared_ptr<const SourceFile> file);
 
 }  // namespace vrpc::automata

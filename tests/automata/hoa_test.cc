@@ -75,6 +75,19 @@ TEST(Hoa, EscapesNamesAndOmitsEmptyOnes) {
   EXPECT_EQ(p.nba->aps, n.aps);
 }
 
+TEST(Hoa, BoundObjectPropositionsReadBack) {
+  ensure_bdd_init();
+  ltl::Formula doc = ltl::Formula::object("doctor", ltl::Formula::Or(a, b));
+  Nba n;
+  n.aps = {doc, c};
+  n.add_state(true);
+  n.add_edge(0, 0, bdd_of_ap(doc) & !bdd_of_ap(c));
+  HoaParse p = parse_hoa(text(to_hoa(n)));
+  ASSERT_TRUE(p.nba) << first_error(p);
+  EXPECT_EQ(p.nba->aps, n.aps);
+  EXPECT_TRUE(p.nba->out[0][0].guard == n.out[0][0].guard);
+}
+
 TEST(Hoa, GuardOnForeignPropositionThrows) {
   ensure_bdd_init();
   Nba n;

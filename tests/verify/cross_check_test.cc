@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "compiler/automata/emptiness.h"
+#include "compiler/automata/hoa.h"
 #include "compiler/automata/product.h"
 #include "compiler/automata/translate.h"
 #include "compiler/ltl/print.h"
@@ -221,6 +222,41 @@ TEST(CrossCheck, AWrongTranslationIsCaught) {
     }
   }
   EXPECT_GT(caught, 5);  // 13 with this seed
+}
+
+// Emptiness witnesses of translated automata satisfy the formula; an empty
+// translation means no sampled word satisfies it; the HOA text of the
+// translation reads back to an automaton with the same verdicts.
+TEST(CrossCheck, WitnessesSatisfyTheFormulaAndHoaRoundTrips) {
+  std::mt19937_64 rng(2718);
+  int witnesses = 0, empties = 0;
+  for (int i = 0; i < 400 * scale(); ++i) {
+    ltl::RandomFormulaOptions fo = formula_options(static_cast<std::size_t>(i));
+    Formula f = ltl::random_formula(rng, fo);
+    automata::Nba n = automata::translate(f);
+    auto run = automata::find_accepting_run(n);
+    if (run) {
+      ++witnesses;
+      EXPECT_TRUE(holds(f, run->word))
+          << "witness " << automata::to_string(run->word) << " of " << ltl::to_string(f);
+      EXPECT_TRUE(accepts(n, run->word));
+    } else {
+      ++empties;
+    }
+    automata::HoaParse back = automata::parse_hoa(
+        std::make_shared<SourceFile>("<hoa>", automata::to_hoa(n, ltl::to_string(f))));
+    ASSERT_TRUE(back.nba) << render_to_string(back.diags);
+    for (int k = 0; k < 5; ++k) {
+      automata::LassoWord w = random_word(rng, fo.aps, kWords);
+      bool s = holds(f, w);
+      if (!run)
+        EXPECT_FALSE(s) << ltl::to_string(f) << " translated to an empty automaton, but "
+                        << automata::to_string(w) << " satisfies it";
+      EXPECT_EQ(accepts(*back.nba, w), s) << "HOA round trip of " << ltl::to_string(f);
+    }
+  }
+  EXPECT_GT(witnesses, 100);
+  EXPECT_GT(empties, 5);
 }
 
 TEST(CrossCheck, FormulaAndNegationPartitionTheWords) {

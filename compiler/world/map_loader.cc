@@ -1,0 +1,854 @@
+#include "compiler/world/map_loader.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "compiler/world/map_check.h"
+#include "compiler/world/pgm.h"
+
+namespace vrpc::world {
+namespace {
+
+std::string fmt_num(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+std::string join(const std::vector<std::string>& xs) {
+  std::string out;
+  for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + xs[i];
+  return out;
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
+/// Words of the mission language that cannot name a region or class.
+bool is_ltl_keyword(const std::string& s) {
+  static const std::set<std::string> kw = {"G", "F",    "X",     "U",   "R",  "W",
+                                           "M", "true", "false", "xor", "tt", "ff"};
+  return kw.count(s) > 0;
+}
+
+/// One key: value entry of a YAML mapping.
+struct Field {
+  std::string key;
+  YAML::Node key_node;
+  YAML::Node value;
+};
+
+/// The entries of a mapping, looked up by key without yaml-cpp's
+/// insert-on-access.
+struct Fields {
+  YAML::Node node;
+  std::vector<Field> entries;
+  const Field* get(const std::string& key) const {
+    for (const Field& f : entries)
+      if (f.key == key) return &f;
+    return nullptr;
+  }
+};
+
+class Loader {
+ public:
+  Loader(std::shared_ptr<const SourceFile> file, const MapLoadOptions& opts)
+      : file_(std::move(file)), opts_(opts) {}
+
+  MapParse run();
+
+ private:
+  // ---- locations ----
+  std::uint32_t offset(const YAML::Mark& m) const {
+    if (m.is_null() || m.line < 0) return 0;
+    std::uint32_t line = static_cast<std::uint32_t>(m.line) + 1;
+    if (line > file_->line_count()) return static_cast<std::uint32_t>(file_->text().size());
+    std::string_view lt = file_->line_text(line);
+    std::size_t base = lt.data() - file_->text().data();
+    return static_cast<std::uint32_t>(base + std::min<std::size_t>(m.column, lt.size()));
+  }
+
+  /// The span of a node: a scalar's token, a flow collection's brackets,
+  /// one character for a block collection.
+  Span span(const YAML::Node& n) const {
+    std::uint32_t b = offset(n.Mark());
+    const std::string& t = file_->text();
+    std::uint32_t e = b;
+    if (b >= t.size()) return {b, b};
+    char c = t[b];
+    if (c == '[' || c == '{') {
+      int depth = 0;
+      char quote = 0;
+      for (std::uint32_t i = b; i < t.size(); ++i) {
+        char ch = t[i];
+        if (quote) {
+          if (ch == quote) quote = 0;
+        } else if (ch == '"' || ch == '\'') {
+          quote = ch;
+        } else if (ch == '[' || ch == '{') {
+          ++depth;
+        } else if (ch == ']' || ch == '}') {
+          if (--depth == 0) return {b, i + 1};
+        }
+      }
+      return {b, b + 1};
+    }
+    if (!n.IsScalar()) return {b, b + 1};
+    if (c == '"' || c == '\'') {
+      for (std::uint32_t i = b + 1; i < t.size() && t[i] != '\n'; ++i)
+        if (t[i] == c) return {b, i + 1};
+      return {b, b + 1};
+    }
+    while (e < t.size()) {
+      char ch = t[e];
+      if (ch == '\n' || ch == ',' || ch == ']' || ch == '}') break;
+      if (ch == '#' && e > b && t[e - 1] == ' ') break;
+      if (ch == ':' && (e + 1 >= t.size() || t[e + 1] == ' ' || t[e + 1] == '\n')) break;
+      ++e;
+    }
+    while (e > b && t[e - 1] == ' ') --e;
+    return {b, std::max(e, b + 1)};
+  }
+
+  Diagnostic& error(const YAML::Node& n, std::string msg) {
+    return diags_.error(file_, span(n), std::move(msg));
+  }
+  void note(Diagnostic& d, const Span& where, std::string msg) {
+    Diagnostic n;
+    n.severity = Severity::kNote;
+    n.message = std::move(msg);
+    n.file = file_;
+    n.span = where;
+    d.notes.push_back(std::move(n));
+  }
+
+  // ---- typed readers; each reports its own error and returns nullopt ----
+  std::optional<Fields> fields(const YAML::Node& n, const std::string& what,
+                               const std::vector<std::string>& allowed) {
+    if (!n.IsMap()) {
+      error(n, what + " must be a mapping of keys to values");
+      return std::nullopt;
+    }
+    Fields fs{n, {}};
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      if (!it->first.IsScalar()) {
+        error(it->first, "keys of " + what + " must be plain names");
+        continue;
+      }
+      std::string key = it->first.Scalar();
+      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+        std::string close = closest_match(key, allowed);
+        std::string msg = "unknown key '" + key + "' in " + what;
+        msg +=
+            close.empty() ? "; keys here are " + join(allowed) : "; did you mean '" + close + "'?";
+        error(it->first, msg);
+        continue;
+      }
+      if (const Field* prev = fs.get(key)) {
+        Diagnostic& d = error(it->first, "duplicate key '" + key + "' in " + what);
+        note(d, span(prev->key_node), "first given here");
+        continue;
+      }
+      fs.entries.push_back({key, it->first, it->second});
+    }
+    return fs;
+  }
+
+  const Field* require(const Fields& fs, const std::string& key, const std::string& what) {
+    const Field* f = fs.get(key);
+    if (!f) error(fs.node, what + " needs a '" + key + "'");
+    return f;
+  }
+
+  std::optional<double> number(const YAML::Node& n, const std::string& what) {
+    if (n.IsScalar()) {
+      const std::string& s = n.Scalar();
+      char* end = nullptr;
+      double v = std::strtod(s.c_str(), &end);
+      if (!s.empty() && end == s.c_str() + s.size()) {
+        if (std::isfinite(v)) return v;
+        error(n, what + " must be a finite number, got '" + s + "'");
+        return std::nullopt;
+      }
+      error(n, what + " must be a number, got '" + s + "'");
+      return std::nullopt;
+    }
+    error(n, what + " must be a number");
+    return std::nullopt;
+  }
+
+  std::optional<double> positive(const YAML::Node& n, const std::string& what) {
+    std::optional<double> v = number(n, what);
+    if (v && *v <= 0) {
+      error(n, what + " must be positive, got " + n.Scalar());
+      return std::nullopt;
+    }
+    return v;
+  }
+
+  std::optional<long> integer(const YAML::Node& n, const std::string& what) {
+    if (n.IsScalar()) {
+      const std::string& s = n.Scalar();
+      char* end = nullptr;
+      long v = std::strtol(s.c_str(), &end, 10);
+      if (!s.empty() && end == s.c_str() + s.size()) return v;
+      error(n, what + " must be an integer, got '" + s + "'");
+      return std::nullopt;
+    }
+    error(n, what + " must be an integer");
+    return std::nullopt;
+  }
+
+  std::optional<bool> boolean(const YAML::Node& n, const std::string& what) {
+    if (n.IsScalar()) {
+      const std::string& s = n.Scalar();
+      if (s == "true" || s == "True") return true;
+      if (s == "false" || s == "False") return false;
+      error(n, what + " must be true or false, got '" + s + "'");
+      return std::nullopt;
+    }
+    error(n, what + " must be true or false");
+    return std::nullopt;
+  }
+
+  std::optional<std::string> string(const YAML::Node& n, const std::string& what) {
+    if (n.IsScalar() && !n.Scalar().empty()) return n.Scalar();
+    error(n, what + " must be a non-empty string");
+    return std::nullopt;
+  }
+
+  /// A name usable as a proposition of the mission language.
+  std::optional<std::string> prop_name(const YAML::Node& n, const std::string& what) {
+    std::optional<std::string> s = string(n, what);
+    if (!s) return s;
+    if (!is_identifier(*s)) {
+      error(n, what + " '" + *s +
+                   "' is not a name the mission language can use (letters, digits, _; not "
+                   "starting with a digit)");
+      return std::nullopt;
+    }
+    if (is_ltl_keyword(*s)) {
+      error(n, what + " '" + *s + "' is an operator or constant of the mission language");
+      return std::nullopt;
+    }
+    return s;
+  }
+
+  bool sequence(const YAML::Node& n, const std::string& what) {
+    if (n.IsSequence()) return true;
+    error(n, what + " must be a list");
+    return false;
+  }
+
+  std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& what,
+                                             std::size_t count, const std::string& shape) {
+    if (!n.IsSequence() || n.size() != count) {
+      error(n, what + " must be " + shape);
+      return std::nullopt;
+    }
+    std::vector<double> out;
+    for (std::size_t i = 0; i < count; ++i) {
+      std::optional<double> v = number(n[i], what);
+      if (!v) return std::nullopt;
+      out.push_back(*v);
+    }
+    return out;
+  }
+
+  std::optional<Point> point(const YAML::Node& n, const std::string& what) {
+    auto v = numbers(n, what, 2, "a point [x, y]");
+    if (!v) return std::nullopt;
+    return Point{(*v)[0], (*v)[1]};
+  }
+
+  /// A ring of at least 3 vertices, simple, with positive area; returned
+  /// counterclockwise.
+  std::optional<Polygon> polygon(const YAML::Node& n, const std::string& what) {
+    if (!n.IsSequence()) {
+      error(n, what + " polygon must be a list of points [x, y]");
+      return std::nullopt;
+    }
+    Polygon poly;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      std::optional<Point> p = point(n[i], what + " vertex");
+      if (!p) return std::nullopt;
+      poly.push_back(*p);
+    }
+    if (poly.size() >= 2 && poly.front() == poly.back())
+      poly.pop_back();  // closed ring written out
+    if (poly.size() < 3) {
+      error(n, what + " polygon has " + std::to_string(poly.size()) +
+                   " vertices; a polygon needs "
+                   "at least 3");
+      return std::nullopt;
+    }
+    for (std::size_t i = 0; i < poly.size(); ++i)
+      if (poly[i] == poly[(i + 1) % poly.size()]) {
+        error(n[i], what + " polygon repeats vertex (" + fmt_num(poly[i].x) + ", " +
+                        fmt_num(poly[i].y) + ")");
+        return std::nullopt;
+      }
+    SelfIntersection si = find_self_intersection(poly);
+    if (si.edge_a >= 0 || !is_simple(poly)) {
+      if (si.edge_a < 0) si = {0, 0, poly[0]};
+      Diagnostic& d =
+          error(n, what + " polygon intersects itself: edges " + std::to_string(si.edge_a + 1) +
+                       " and " + std::to_string(si.edge_b + 1) + " meet at (" +
+                       fmt_num(si.where.x) + ", " + fmt_num(si.where.y) + ")");
+      note(d, span(n[si.edge_b]), "edge " + std::to_string(si.edge_b + 1) + " starts here");
+      return std::nullopt;
+    }
+    double area = signed_area(poly);
+    if (area == 0) {
+      error(n, what + " polygon has zero area");
+      return std::nullopt;
+    }
+    if (area < 0) std::reverse(poly.begin(), poly.end());
+    return poly;
+  }
+
+  // ---- sections ----
+  bool header(const Fields& top);
+  void bounds(const Field& f);
+  void walls(const Field& f, double thickness);
+  void obstacles(const Field& f);
+  void occupancy(const Field& f);
+  void regions(const Field& f);
+  void objects(const Field& f);
+  void classes(const Field& f);
+  void terrain(const Field& f);
+  void robot(const Field& f);
+  void start(const Field& f);
+
+  std::shared_ptr<const SourceFile> file_;
+  MapLoadOptions opts_;
+  Diagnostics diags_;
+  Map map_;
+  bool have_bounds_ = false;
+};
+
+MapParse Loader::run() {
+  MapParse out;
+  YAML::Node root;
+  try {
+    root = YAML::Load(file_->text());
+  } catch (const YAML::ParserException& e) {
+    diags_.error(file_, Span{offset(e.mark), offset(e.mark)}, "invalid YAML: " + e.msg);
+    out.diags = std::move(diags_);
+    return out;
+  }
+  if (!root || root.IsNull()) {
+    diags_.error(file_, {},
+                 "the map file is empty; it needs at least 'format', 'version', "
+                 "'bounds' and 'start'");
+    out.diags = std::move(diags_);
+    return out;
+  }
+  map_.source = file_;
+  std::optional<Fields> top =
+      fields(root, "the map",
+             {"format", "version", "name", "bounds", "wall_thickness", "walls", "obstacles",
+              "occupancy", "regions", "objects", "classes", "terrain", "robot", "start"});
+  if (top) {
+    if (header(*top)) {
+      double thickness = 0.15;
+      if (const Field* f = top->get("wall_thickness"))
+        thickness = positive(f->value, "wall_thickness").value_or(thickness);
+      if (const Field* f = require(*top, "bounds", "the map")) bounds(*f);
+      if (const Field* f = top->get("walls")) walls(*f, thickness);
+      if (const Field* f = top->get("obstacles")) obstacles(*f);
+      if (const Field* f = top->get("occupancy")) occupancy(*f);
+      if (const Field* f = top->get("regions")) regions(*f);
+      if (const Field* f = top->get("objects")) objects(*f);
+      if (const Field* f = top->get("classes")) classes(*f);
+      if (const Field* f = top->get("terrain")) terrain(*f);
+      if (const Field* f = top->get("robot")) robot(*f);
+      if (const Field* f = require(*top, "start", "the map")) start(*f);
+    }
+  }
+  if (!diags_.has_errors() && opts_.geometric_checks) check_map_geometry(map_, diags_);
+  if (!diags_.has_errors()) out.map = std::move(map_);
+  out.diags = std::move(diags_);
+  return out;
+}
+
+bool Loader::header(const Fields& top) {
+  std::size_t before = diags_.error_count();
+  const Field* f = require(top, "format", "the map");
+  if (f) {
+    std::optional<std::string> s = string(f->value, "format");
+    if (s && *s != kMapFormatName)
+      error(f->value, "format is '" + *s + "'; a vrpc map says 'format: " + kMapFormatName + "'");
+  }
+  const Field* v = require(top, "version", "the map");
+  if (v) {
+    std::optional<long> n = integer(v->value, "version");
+    if (n && *n != kMapFormatVersion)
+      error(v->value, "map format version " + std::to_string(*n) +
+                          " is not supported; this vrpc "
+                          "reads version " +
+                          std::to_string(kMapFormatVersion));
+    if (n) map_.version = static_cast<int>(*n);
+  }
+  if (const Field* n = top.get("name")) map_.name = string(n->value, "name").value_or("");
+  // Without a known format and version, the rest of the file means nothing.
+  return diags_.error_count() == before;
+}
+
+void Loader::bounds(const Field& f) {
+  std::optional<Fields> fs = fields(f.value, "bounds", {"min", "max"});
+  if (!fs) return;
+  const Field* lo = require(*fs, "min", "bounds");
+  const Field* hi = require(*fs, "max", "bounds");
+  if (!lo || !hi) return;
+  std::optional<Point> a = point(lo->value, "bounds min"), b = point(hi->value, "bounds max");
+  if (!a || !b) return;
+  if (!(a->x < b->x && a->y < b->y)) {
+    error(hi->value, "bounds max (" + fmt_num(b->x) + ", " + fmt_num(b->y) +
+                         ") must be above and right of min (" + fmt_num(a->x) + ", " +
+                         fmt_num(a->y) + ")");
+    return;
+  }
+  map_.bounds = {*a, *b};
+  have_bounds_ = true;
+}
+
+void Loader::walls(const Field& f, double thickness) {
+  if (!sequence(f.value, "walls")) return;
+  for (std::size_t i = 0; i < f.value.size(); ++i) {
+    const YAML::Node& w = f.value[i];
+    std::string what = "wall " + std::to_string(i + 1);
+    std::optional<Fields> fs = fields(w, what, {"line", "polygon", "thickness"});
+    if (!fs) continue;
+    const Field* line = fs->get("line");
+    const Field* poly = fs->get("polygon");
+    if ((line != nullptr) == (poly != nullptr)) {
+      error(w, what + " needs exactly one of 'line' (a polyline with a thickness) or 'polygon'");
+      continue;
+    }
+    if (poly) {
+      if (fs->get("thickness"))
+        error(fs->get("thickness")->key_node, what + ": 'thickness' applies to a 'line' wall only");
+      if (std::optional<Polygon> p = polygon(poly->value, what))
+        map_.walls.push_back({*p, span(w)});
+      continue;
+    }
+    double t = thickness;
+    if (const Field* tf = fs->get("thickness")) {
+      std::optional<double> v = positive(tf->value, what + " thickness");
+      if (!v) continue;
+      t = *v;
+    }
+    if (!line->value.IsSequence() || line->value.size() < 2) {
+      error(line->value, what + " line must be a list of at least 2 points [x, y]");
+      continue;
+    }
+    std::vector<Point> pts;
+    bool ok = true;
+    for (std::size_t k = 0; k < line->value.size() && ok; ++k) {
+      std::optional<Point> p = point(line->value[k], what + " point");
+      if (!p)
+        ok = false;
+      else if (!pts.empty() && pts.back() == *p) {
+        error(line->value[k],
+              what + " line repeats point (" + fmt_num(p->x) + ", " + fmt_num(p->y) + ")");
+        ok = false;
+      } else {
+        pts.push_back(*p);
+      }
+    }
+    if (!ok) continue;
+    for (std::size_t k = 0; k + 1 < pts.size(); ++k)
+      map_.walls.push_back({thick_segment(pts[k], pts[k + 1], t / 2), span(w)});
+  }
+}
+
+void Loader::obstacles(const Field& f) {
+  if (!sequence(f.value, "obstacles")) return;
+  for (std::size_t i = 0; i < f.value.size(); ++i) {
+    const YAML::Node& o = f.value[i];
+    std::optional<Fields> fs = fields(o, "obstacle " + std::to_string(i + 1), {"name", "polygon"});
+    if (!fs) continue;
+    Obstacle ob;
+    if (const Field* n = fs->get("name")) ob.name = string(n->value, "obstacle name").value_or("");
+    std::string what =
+        ob.name.empty() ? "obstacle " + std::to_string(i + 1) : "obstacle '" + ob.name + "'";
+    const Field* p = require(*fs, "polygon", what);
+    if (!p) continue;
+    std::optional<Polygon> poly = polygon(p->value, what);
+    if (!poly) continue;
+    ob.polygon = *poly;
+    ob.span = span(fs->get("name") ? fs->get("name")->value : o);
+    map_.obstacles.push_back(std::move(ob));
+  }
+}
+
+void Loader::occupancy(const Field& f) {
+  std::optional<Fields> fs = fields(f.value, "occupancy",
+                                    {"image", "resolution", "origin", "negate", "occupied_thresh",
+                                     "free_thresh", "unknown", "mode"});
+  if (!fs) return;
+  OccupancyGrid g;
+  g.span = span(f.key_node);
+  const Field* img = require(*fs, "image", "occupancy");
+  const Field* res = require(*fs, "resolution", "occupancy");
+  const Field* org = require(*fs, "origin", "occupancy");
+  if (!img || !res || !org) return;
+  std::optional<std::string> path = string(img->value, "occupancy image");
+  std::optional<double> r = positive(res->value, "occupancy resolution");
+  bool ok = path && r;
+  std::optional<std::vector<double>> o;
+  if (!org->value.IsSequence() || (org->value.size() != 2 && org->value.size() != 3)) {
+    error(org->value, "occupancy origin must be [x, y] or [x, y, yaw]");
+    ok = false;
+  } else {
+    o = numbers(org->value, "occupancy origin", org->value.size(), "[x, y] or [x, y, yaw]");
+    if (!o)
+      ok = false;
+    else if (o->size() == 3 && (*o)[2] != 0) {
+      error(org->value[2], "occupancy origin yaw " + org->value[2].Scalar() +
+                               " is not supported; rotate the image so that yaw is 0");
+      ok = false;
+    }
+  }
+  double occ = 0.65, fr = 0.196;
+  bool negate = false;
+  if (const Field* x = fs->get("occupied_thresh")) {
+    std::optional<double> v = number(x->value, "occupied_thresh");
+    if (v)
+      occ = *v;
+    else
+      ok = false;
+  }
+  if (const Field* x = fs->get("free_thresh")) {
+    std::optional<double> v = number(x->value, "free_thresh");
+    if (v)
+      fr = *v;
+    else
+      ok = false;
+  }
+  if (!(0 <= fr && fr < occ && occ <= 1)) {
+    const Field* at = fs->get("free_thresh") ? fs->get("free_thresh") : fs->get("occupied_thresh");
+    error(at ? at->value : f.value,
+          "occupancy thresholds need 0 <= free_thresh < occupied_thresh <= 1; got free_thresh " +
+              fmt_num(fr) + ", occupied_thresh " + fmt_num(occ));
+    ok = false;
+  }
+  if (const Field* x = fs->get("negate")) {
+    const std::string& s = x->value.IsScalar() ? x->value.Scalar() : "";
+    if (s == "0" || s == "false") {
+      negate = false;
+    } else if (s == "1" || s == "true") {
+      negate = true;
+    } else {
+      error(x->value, "occupancy negate must be 0 or 1");
+      ok = false;
+    }
+  }
+  if (const Field* x = fs->get("mode")) {
+    std::optional<std::string> m = string(x->value, "occupancy mode");
+    if (m && *m != "trinary") {
+      error(x->value, "occupancy mode '" + *m + "' is not supported; vrpc reads 'trinary' maps");
+      ok = false;
+    }
+  }
+  if (const Field* x = fs->get("unknown")) {
+    std::optional<std::string> u = string(x->value, "occupancy unknown");
+    if (u && *u == "occupied") {
+      g.unknown_is_occupied = true;
+    } else if (u && *u == "free") {
+      g.unknown_is_occupied = false;
+    } else {
+      if (u) error(x->value, "occupancy unknown must be 'occupied' or 'free', got '" + *u + "'");
+      ok = false;
+    }
+  }
+  if (!ok) return;
+  namespace fsys = std::filesystem;
+  fsys::path full(*path);
+  if (full.is_relative()) {
+    fsys::path base = opts_.base_dir.empty() ? fsys::path(file_->path()).parent_path()
+                                             : fsys::path(opts_.base_dir);
+    full = base / full;
+  }
+  std::string ext = full.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  if (ext != ".pgm") {
+    error(img->value, "occupancy image '" + *path +
+                          "' is not a PGM file; vrpc reads PGM (P2/P5) "
+                          "only: convert it, e.g. 'convert " +
+                          *path + " map.pgm'");
+    return;
+  }
+  std::ifstream in(full, std::ios::binary);
+  if (!in) {
+    error(img->value, "cannot open occupancy image '" + *path +
+                          "' (a relative path is relative to the map file)");
+    return;
+  }
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  GrayImage im;
+  try {
+    im = parse_pgm(bytes.str());
+  } catch (const std::runtime_error& e) {
+    error(img->value, "occupancy image '" + *path + "': " + e.what());
+    return;
+  }
+  g.image = *path;
+  g.width = im.width;
+  g.height = im.height;
+  g.resolution = *r;
+  g.origin = {(*o)[0], (*o)[1]};
+  g.cells.resize(static_cast<std::size_t>(g.width) * g.height);
+  for (int row = 0; row < g.height; ++row)
+    for (int col = 0; col < g.width; ++col) {
+      double v = static_cast<double>(im.at(col, g.height - 1 - row)) / im.max_value;
+      double p = negate ? v : 1 - v;  // ROS map_server: dark pixels are occupied
+      std::uint8_t c = p > occ ? OccupancyGrid::kOccupied
+                               : (p < fr ? OccupancyGrid::kFree : OccupancyGrid::kUnknown);
+      g.cells[static_cast<std::size_t>(row) * g.width + col] = c;
+    }
+  map_.occupancy = std::move(g);
+}
+
+void Loader::regions(const Field& f) {
+  if (!sequence(f.value, "regions")) return;
+  for (std::size_t i = 0; i < f.value.size(); ++i) {
+    const YAML::Node& rn = f.value[i];
+    std::optional<Fields> fs =
+        fields(rn, "region " + std::to_string(i + 1), {"name", "polygon", "level"});
+    if (!fs) continue;
+    const Field* n = require(*fs, "name", "region " + std::to_string(i + 1));
+    if (!n) continue;
+    std::optional<std::string> name = prop_name(n->value, "region name");
+    if (!name) continue;
+    std::string what = "region '" + *name + "'";
+    const Field* p = require(*fs, "polygon", what);
+    if (!p) continue;
+    Region r;
+    r.name = *name;
+    r.span = span(n->value);
+    if (const Field* l = fs->get("level")) {
+      std::optional<long> lv = integer(l->value, what + " level");
+      if (!lv) continue;
+      r.level = static_cast<int>(*lv);
+    }
+    std::optional<Polygon> poly = polygon(p->value, what);
+    if (!poly) continue;
+    r.polygon = *poly;
+    if (const Region* prev = map_.find_region(r.name)) {
+      Diagnostic& d = error(n->value, "duplicate region '" + r.name + "'");
+      note(d, prev->span, "first defined here");
+      continue;
+    }
+    map_.regions.push_back(std::move(r));
+  }
+}
+
+void Loader::objects(const Field& f) {
+  if (!sequence(f.value, "objects")) return;
+  for (std::size_t i = 0; i < f.value.size(); ++i) {
+    const YAML::Node& on = f.value[i];
+    std::string what = "object " + std::to_string(i + 1);
+    std::optional<Fields> fs = fields(on, what, {"class", "id", "position", "radius", "movable"});
+    if (!fs) continue;
+    const Field* c = require(*fs, "class", what);
+    const Field* id = require(*fs, "id", what);
+    const Field* pos = require(*fs, "position", what);
+    if (!c || !id || !pos) continue;
+    ObjectInstance o;
+    std::optional<std::string> cls = prop_name(c->value, "object class");
+    std::optional<std::string> ids = string(id->value, "object id");
+    if (!cls || !ids) continue;
+    what = "object '" + *ids + "'";
+    std::optional<Point> p = point(pos->value, what + " position");
+    if (!p) continue;
+    o.object_class = *cls;
+    o.id = *ids;
+    o.position = *p;
+    o.span = span(id->value);
+    if (const Field* r = fs->get("radius")) {
+      std::optional<double> v = positive(r->value, what + " radius");
+      if (!v) continue;
+      o.radius = *v;
+    }
+    if (const Field* m = fs->get("movable")) {
+      std::optional<bool> v = boolean(m->value, what + " movable");
+      if (!v) continue;
+      o.movable = *v;
+    }
+    if (const ObjectInstance* prev = map_.find_object(o.id)) {
+      Diagnostic& d = error(id->value, "duplicate object id '" + o.id + "'");
+      note(d, prev->span, "first defined here");
+      continue;
+    }
+    if (const Region* r = map_.find_region(o.object_class)) {
+      Diagnostic& d = error(c->value, "object class '" + o.object_class +
+                                          "' is also a region name; a proposition must name one "
+                                          "or the other");
+      note(d, r->span, "region defined here");
+      continue;
+    }
+    map_.objects.push_back(std::move(o));
+  }
+}
+
+void Loader::classes(const Field& f) {
+  if (!sequence(f.value, "classes")) return;
+  for (std::size_t i = 0; i < f.value.size(); ++i) {
+    std::optional<std::string> c = prop_name(f.value[i], "object class");
+    if (!c) continue;
+    if (std::find(map_.declared_classes.begin(), map_.declared_classes.end(), *c) !=
+        map_.declared_classes.end()) {
+      error(f.value[i], "class '" + *c + "' is listed twice");
+      continue;
+    }
+    if (map_.find_region(*c)) {
+      error(f.value[i], "class '" + *c + "' is also a region name");
+      continue;
+    }
+    map_.declared_classes.push_back(*c);
+  }
+}
+
+void Loader::terrain(const Field& f) {
+  if (!sequence(f.value, "terrain")) return;
+  for (std::size_t i = 0; i < f.value.size(); ++i) {
+    const YAML::Node& tn = f.value[i];
+    std::string what = "terrain " + std::to_string(i + 1);
+    std::optional<Fields> fs =
+        fields(tn, what, {"kind", "name", "polygon", "levels", "rise", "step_height", "up_yaw"});
+    if (!fs) continue;
+    const Field* k = require(*fs, "kind", what);
+    const Field* n = require(*fs, "name", what);
+    const Field* p = require(*fs, "polygon", what);
+    if (!k || !n || !p) continue;
+    TerrainArea t;
+    std::optional<std::string> name = string(n->value, "terrain name");
+    std::optional<std::string> kind = string(k->value, "terrain kind");
+    if (!name || !kind) continue;
+    what = "terrain '" + *name + "'";
+    t.name = *name;
+    t.span = span(n->value);
+    if (*kind == "stairs") {
+      t.kind = TerrainKind::kStairs;
+    } else if (*kind == "rough") {
+      t.kind = TerrainKind::kRough;
+    } else {
+      std::string close = closest_match(*kind, {"stairs", "rough"});
+      error(k->value,
+            "unknown terrain kind '" + *kind + "'" +
+                (close.empty() ? "; kinds are stairs, rough" : "; did you mean '" + close + "'?"));
+      continue;
+    }
+    std::optional<Polygon> poly = polygon(p->value, what);
+    if (!poly) continue;
+    t.polygon = *poly;
+    if (t.kind == TerrainKind::kStairs) {
+      const Field* lv = require(*fs, "levels", what);
+      const Field* rise = require(*fs, "rise", what);
+      if (!lv || !rise) continue;
+      if (!lv->value.IsSequence() || lv->value.size() != 2) {
+        error(lv->value, what + " levels must be [bottom, top]");
+        continue;
+      }
+      std::optional<long> l0 = integer(lv->value[0], what + " level"),
+                          l1 = integer(lv->value[1], what + " level");
+      std::optional<double> r = positive(rise->value, what + " rise");
+      if (!l0 || !l1 || !r) continue;
+      if (*l0 == *l1) {
+        error(lv->value, what + " connects level " + std::to_string(*l0) + " to itself");
+        continue;
+      }
+      t.from_level = static_cast<int>(*l0);
+      t.to_level = static_cast<int>(*l1);
+      t.rise = *r;
+      t.step_height = std::min(0.17, t.rise);
+      if (const Field* s = fs->get("step_height")) {
+        std::optional<double> v = positive(s->value, what + " step_height");
+        if (!v) continue;
+        if (*v > t.rise) {
+          error(s->value,
+                what + " step_height " + fmt_num(*v) + " exceeds its rise " + fmt_num(t.rise));
+          continue;
+        }
+        t.step_height = *v;
+      }
+      if (const Field* y = fs->get("up_yaw")) {
+        std::optional<double> v = number(y->value, what + " up_yaw");
+        if (!v) continue;
+        t.up_yaw = *v;
+      }
+    } else {
+      for (const char* key : {"levels", "rise", "step_height", "up_yaw"})
+        if (const Field* x = fs->get(key))
+          error(x->key_node, what + ": '" + key + "' applies to stairs only");
+    }
+    bool dup = false;
+    for (const TerrainArea& prev : map_.terrain)
+      if (prev.name == t.name) {
+        Diagnostic& d = error(n->value, "duplicate terrain '" + t.name + "'");
+        note(d, prev.span, "first defined here");
+        dup = true;
+      }
+    if (!dup) map_.terrain.push_back(std::move(t));
+  }
+}
+
+void Loader::robot(const Field& f) {
+  std::optional<Fields> fs = fields(f.value, "robot", {"footprint_radius"});
+  if (!fs) return;
+  if (const Field* r = fs->get("footprint_radius"))
+    if (std::optional<double> v = positive(r->value, "robot footprint_radius"))
+      map_.robot.footprint_radius = *v;
+}
+
+void Loader::start(const Field& f) {
+  std::optional<Fields> fs = fields(f.value, "start", {"x", "y", "yaw", "name"});
+  if (!fs) return;
+  const Field* x = require(*fs, "x", "start");
+  const Field* y = require(*fs, "y", "start");
+  if (!x || !y) return;
+  std::optional<double> vx = number(x->value, "start x"), vy = number(y->value, "start y");
+  if (!vx || !vy) return;
+  map_.robot.start = {*vx, *vy, 0};
+  if (const Field* yaw = fs->get("yaw"))
+    map_.robot.start.yaw = number(yaw->value, "start yaw").value_or(0);
+  if (const Field* n = fs->get("name"))
+    map_.robot.start_name = string(n->value, "start name").value_or("");
+  map_.robot.start_span = span(f.key_node);
+}
+
+}  // namespace
+
+MapParse load_map(std::shared_ptr<const SourceFile> file, const MapLoadOptions& options) {
+  return Loader(std::move(file), options).run();
+}
+
+MapParse load_map_file(const std::string& path, const MapLoadOptions& options) {
+  std::shared_ptr<const SourceFile> file;
+  try {
+    file = SourceFile::read(path);
+  } catch (const std::runtime_error& e) {
+    MapParse out;
+    out.diags.error(nullptr, {}, e.what());
+    return out;
+  }
+  return load_map(file, options);
+}
+
+}  // namespace vrpc::world
