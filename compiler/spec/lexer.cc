@@ -314,9 +314,9 @@ class Lexer {
       std::size_t run = 0;
       while (run < w.size() && is_fgx(w[run])) ++run;
       if (run > 0 && (run == w.size() || !(w[run] >= 'A' && w[run] <= 'Z'))) {
-        Tok op = w[0] == 'F' ? Tok::kF : w[0] == 'G' ? Tok::kG : Tok::kX;
-        emit(op, b, b + 1);
-        pos_ = b + 1;  // the rest re-lexes: `GFa` -> G, then `Fa` -> F, then `a`
+        for (std::size_t i = 0; i < run; ++i)
+          emit(w[i] == 'F' ? Tok::kF : w[i] == 'G' ? Tok::kG : Tok::kX, b + i, b + i + 1);
+        pos_ = b + run;  // the rest lexes again: `GFa` -> G, F, then `a`
         return;
       }
     }
