@@ -4,6 +4,7 @@ add_executable(bench_ltl ltl_bench.cc)
 target_link_libraries(bench_ltl PRIVATE vrpc_automata vrpc_ltl)
 if(TARGET vrpc_spec AND EXISTS ${PROJECT_SOURCE_DIR}/compiler/spec/parse.h)
   target_link_libraries(bench_ltl PRIVATE vrpc_spec)
+  target_compile_definitions(bench_ltl PRIVATE VRPC_HAVE_SPEC_PARSE=1)
 endif()
 target_compile_definitions(bench_ltl PRIVATE
                            VRPC_LTL_BENCH_DIR="${PROJECT_SOURCE_DIR}/../shared/bench/ltl")

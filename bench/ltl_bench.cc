@@ -7,7 +7,8 @@
 //
 // Usage: bench_ltl [DIR] [--per-formula] [--repeat N]
 //   DIR defaults to $VRPC_LTL_BENCH_DIR, else the compiled-in path.
-//   --per-formula lists every formula where we have more states than Spot -B.
+//   --per-formula lists every formula where we have more states than Spot -B,
+//   and every formula taking over 10 ms.
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -23,6 +24,9 @@
 #include "compiler/automata/translate.h"
 #include "compiler/ltl/formula.h"
 #include "compiler/ltl/print.h"
+#ifdef VRPC_HAVE_SPEC_PARSE
+#include "compiler/spec/parse.h"
+#endif
 
 namespace {
 
@@ -121,6 +125,24 @@ class MiniParser {
   std::size_t i_ = 0;
 };
 
+/// Parses with the mission front end when it is built in (and checks that
+/// the mini parser agrees), else with MiniParser.
+Formula parse(const std::string& text) {
+  Formula mini = MiniParser(text).parse();
+#ifdef VRPC_HAVE_SPEC_PARSE
+  auto parsed = vrpc::spec::parse_formula(text);
+  if (parsed.formula) {
+    if (parsed.formula != mini)
+      std::fprintf(stderr, "note: parsers disagree on %s: %s vs %s\n", text.c_str(),
+                   vrpc::ltl::to_string(parsed.formula).c_str(),
+                   vrpc::ltl::to_string(mini).c_str());
+    return parsed.formula;
+  }
+  std::fprintf(stderr, "note: spec parser rejects %s; using the mini parser\n", text.c_str());
+#endif
+  return mini;
+}
+
 struct Ref {
   int ltl2ba_states = -1, ltl2ba_edges = -1, spot_states = -1, spot_edges = -1;
 };
@@ -190,7 +212,7 @@ int main(int argc, char** argv) {
     long st = 0, ed = 0, l2s = 0, l2e = 0, sps = 0, spe = 0, st70 = 0, sps70 = 0;
     std::vector<double> times;
     for (std::size_t k = 0; k < formulas.size(); ++k) {
-      Formula f = MiniParser(formulas[k]).parse();
+      Formula f = parse(formulas[k]);
       double best = 1e100;
       vrpc::automata::Nba a;
       for (int rep = 0; rep < repeat; ++rep) {
@@ -211,6 +233,10 @@ int main(int argc, char** argv) {
         st70 += s;
         if (rf.spot_states >= 0) sps70 += rf.spot_states;
       }
+      if (per_formula && best > 10)
+        bigger.push_back(std::string(suite) + "[" + std::to_string(k) + "] slow " +
+                         std::to_string(best) + " ms, " + std::to_string(s) +
+                         " states: " + formulas[k]);
       if (per_formula && rf.spot_states >= 0 && s > rf.spot_states)
         bigger.push_back(std::string(suite) + "[" + std::to_string(k) + "] ours " +
                          std::to_string(s) + " spot " + std::to_string(rf.spot_states) + ": " +
