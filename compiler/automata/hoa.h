@@ -40,10 +40,11 @@ struct HoaParse {
 /// initial state with the union of their outgoing edges). APs are mapped to
 /// `ltl::Formula::ap(name)`, except that a name equal to the canonical name
 /// of a bound object proposition created earlier in the process
-/// (`doctor^{room_b | room_c}`) maps to that proposition. Anything else — generalized Büchi,
-/// co-Büchi, Rabin, parity, alternation (`&` in `Start:` or in a destination), implicit labels — is
-/// a located error saying what is supported. Unknown headers (`tool:`, `properties:`, ...) are
-/// skipped.
+/// (`doctor^{room_b | room_c}`) maps to that proposition. Anything else —
+/// generalized Büchi, co-Büchi, Rabin, parity, alternation (`&` in `Start:`
+/// or in a destination), implicit labels — is a located error saying what
+/// is supported. Unknown headers (`tool:`, `properties:`, ...) are skipped,
+/// and so is anything after the first `--END--`.
 HoaParse parse_hoa(std::shared_ptr<const SourceFile> file);
 
 }  // namespace vrpc::automata
