@@ -1,0 +1,477 @@
+#include "compiler/planner/tl_rrt_star.h"
+
+#include <ompl/datastructures/NearestNeighborsGNATNoThreadSafety.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <random>
+#include <sstream>
+
+#include "compiler/automata/bdd_dict.h"
+#include "compiler/ltl/print.h"
+#include "compiler/planner/nba_view.h"
+
+namespace vrpc::planner {
+
+using automata::Letter;
+using automata::StateId;
+
+const char* to_string(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::kExact: return "exact";
+    case PlanStatus::kTimeout: return "timeout";
+    case PlanStatus::kInfeasible: return "infeasible";
+  }
+  return "?";
+}
+
+namespace {
+
+constexpr double kEps = 1e-9;
+
+/// One tree over product states (x, q). Vertices are workspace points; each
+/// vertex carries the product nodes (one per NBA state) that sit there.
+class ProductTree {
+ public:
+  struct Node {
+    int vertex;
+    StateId q;
+    int parent;  // -1 for roots
+    double cost;
+    std::vector<int> children;
+  };
+  struct Vertex {
+    Point2 x;
+    std::vector<int> nodes;
+  };
+
+  ProductTree(const NbaView& view, const Workspace& ws, const PlannerParams& p,
+              std::vector<int> bias_distance)
+      : view_(view), ws_(ws), p_(p), dist_(std::move(bias_distance)),
+        by_state_(view.num_states()), nn_state_(view.num_states()) {
+    auto d = [this](const int& a, const int& b) { return distance(pos(a), pos(b)); };
+    nn_.setDistanceFunction(d);
+    for (auto& n : nn_state_) {
+      n = std::make_unique<ompl::NearestNeighborsGNATNoThreadSafety<int>>();
+      n->setDistanceFunction(d);
+    }
+  }
+
+  /// Adds a root vertex at x with product nodes for `states`, cost 0.
+  void add_root(Point2 x, const std::vector<StateId>& states) {
+    int v = add_vertex(x);
+    for (StateId q : states) add_node(v, q, -1, 0);
+  }
+
+  const Node& node(int i) const { return nodes_[static_cast<std::size_t>(i)]; }
+  const Vertex& vertex(int i) const { return vertices_[static_cast<std::size_t>(i)]; }
+  std::size_t num_nodes() const { return nodes_.size(); }
+  const std::vector<int>& nodes_in(StateId q) const { return by_state_[q]; }
+
+  /// The path of product steps from a root to node i.
+  std::vector<LassoStep> path_to(int i) const {
+    std::vector<LassoStep> out;
+    for (; i >= 0; i = node(i).parent) out.push_back({vertex(node(i).vertex).x, node(i).q});
+    std::reverse(out.begin(), out.end());
+    return out;
+  }
+
+  /// One sampling iteration; returns the product nodes it created.
+  std::vector<int> grow(std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> u01(0, 1);
+    Box b = ws_.bounds();
+    auto uniform = [&] {
+      return Point2{b.lo.x + u01(rng) * (b.hi.x - b.lo.x), b.lo.y + u01(rng) * (b.hi.y - b.lo.y)};
+    };
+    // Grow the layer of one NBA state (an RRT per layer, joined by the NBA
+    // transitions found at every new point): toward where the next guard
+    // holds with probability goal_bias, else toward a uniform sample.
+    std::optional<StateId> q_from = pick_source_state(rng);
+    if (!q_from) return {};
+    std::optional<Point2> target;
+    if (u01(rng) < p_.goal_bias) target = pick_target(*q_from, rng);
+    Point2 x_rand = target ? *target : uniform();
+    query_ = x_rand;
+    int near_vertex = nn_state_[*q_from]->nearest(-1);
+    Point2 from = vertex(near_vertex).x;
+    double d = distance(from, x_rand);
+    if (d < kEps) return {};
+    Point2 x_new = d <= p_.step_size ? x_rand : lerp(from, x_rand, p_.step_size / d);
+    if (!ws_.valid(x_new)) return {};
+
+    // Near vertices, in a deterministic order.
+    double n = static_cast<double>(vertices_.size()) + 1;
+    double r = std::max(p_.step_size * 1.001,
+                        std::min(p_.near_radius, p_.gamma * std::sqrt(std::log(n) / n)));
+    std::vector<int> near;
+    query_ = x_new;
+    nn_.nearestR(-1, r, near);
+    {
+      std::vector<std::pair<double, int>> by_distance;
+      by_distance.reserve(near.size());
+      for (int v : near) by_distance.emplace_back(distance(vertex(v).x, x_new), v);
+      std::sort(by_distance.begin(), by_distance.end());
+      if (!by_distance.empty() && by_distance[0].first < 1e-6) return {};
+      for (std::size_t i = 0; i < near.size(); ++i) near[i] = by_distance[i].second;
+    }
+
+    // Choose parents: best cost per NBA state reachable at x_new.
+    struct Best {
+      int parent = -1;
+      double cost = 0;
+    };
+    std::map<StateId, Best> best;
+    std::vector<int> connectable;
+    for (int v : near) {
+      Point2 xv = vertex(v).x;
+      if (!ws_.valid(xv, x_new)) continue;
+      connectable.push_back(v);
+      std::vector<Letter> letters = segment_letters(ws_, xv, x_new);
+      double len = distance(xv, x_new);
+      for (int ni : vertex(v).nodes) {
+        for (StateId q2 : view_.advance(node(ni).q, letters)) {
+          double c = node(ni).cost + len;
+          auto it = best.find(q2);
+          if (it == best.end() || c < it->second.cost - kEps) best[q2] = {ni, c};
+        }
+      }
+    }
+    if (best.empty()) return {};
+    int vnew = add_vertex(x_new);
+    std::vector<int> created;
+    for (auto& [q2, bst] : best) created.push_back(add_node(vnew, q2, bst.parent, bst.cost));
+
+    // Rewire the near nodes through the new ones, and spread the new NBA
+    // states one hop: a near vertex that has no node in a state the new
+    // nodes reach gets one (so every layer reuses the points other layers
+    // explored, instead of growing its own tree from scratch).
+    const std::size_t new_count = created.size();
+    for (int v : connectable) {
+      Point2 xv = vertex(v).x;
+      std::vector<Letter> letters = segment_letters(ws_, x_new, xv);
+      double len = distance(xv, x_new);
+      for (std::size_t k = 0; k < new_count; ++k) {
+        int m = created[k];
+        for (StateId q2 : view_.advance(node(m).q, letters)) {
+          double c = node(m).cost + len;
+          int existing = -1;
+          for (int ni : vertex(v).nodes)
+            if (node(ni).q == q2) existing = ni;
+          if (existing < 0) {
+            created.push_back(add_node(v, q2, m, c));
+          } else if (c < node(existing).cost - kEps && node(existing).parent >= 0) {
+            reparent(existing, m, c);
+          }
+        }
+      }
+    }
+    return created;
+  }
+
+ private:
+  Point2 pos(int i) const { return i < 0 ? query_ : vertex(i).x; }
+
+  int add_vertex(Point2 x) {
+    vertices_.push_back({x, {}});
+    int v = static_cast<int>(vertices_.size() - 1);
+    nn_.add(v);
+    return v;
+  }
+
+  int add_node(int v, StateId q, int parent, double cost) {
+    nodes_.push_back({v, q, parent, cost, {}});
+    int i = static_cast<int>(nodes_.size() - 1);
+    vertices_[static_cast<std::size_t>(v)].nodes.push_back(i);
+    if (parent >= 0) nodes_[static_cast<std::size_t>(parent)].children.push_back(i);
+    by_state_[q].push_back(i);
+    // The per-state index holds vertices that carry a node in state q.
+    nn_state_[q]->add(v);
+    return i;
+  }
+
+  void reparent(int ni, int new_parent, double new_cost) {
+    Node& n = nodes_[static_cast<std::size_t>(ni)];
+    auto& siblings = nodes_[static_cast<std::size_t>(n.parent)].children;
+    siblings.erase(std::find(siblings.begin(), siblings.end(), ni));
+    n.parent = new_parent;
+    nodes_[static_cast<std::size_t>(new_parent)].children.push_back(ni);
+    double delta = new_cost - n.cost;
+    std::vector<int> stack{ni};
+    while (!stack.empty()) {
+      int k = stack.back();
+      stack.pop_back();
+      nodes_[static_cast<std::size_t>(k)].cost += delta;
+      for (int c : nodes_[static_cast<std::size_t>(k)].children) stack.push_back(c);
+    }
+  }
+
+  /// The NBA state to grow from: the present state closest to the target
+  /// most of the time, another present state otherwise.
+  std::optional<StateId> pick_source_state(std::mt19937_64& rng) {
+    std::vector<StateId> present, closest;
+    int dmin = kUnreachable;
+    for (StateId q = 0; q < by_state_.size(); ++q) {
+      if (by_state_[q].empty() || dist_[q] == kUnreachable) continue;
+      present.push_back(q);
+      if (dist_[q] < dmin) dmin = dist_[q], closest.clear();
+      if (dist_[q] == dmin) closest.push_back(q);
+    }
+    if (present.empty()) return std::nullopt;
+    std::uniform_real_distribution<double> u01(0, 1);
+    const auto& pool = u01(rng) < 0.8 ? closest : present;
+    return pool[std::uniform_int_distribution<std::size_t>(0, pool.size() - 1)(rng)];
+  }
+
+  /// A point where the guard of an NBA edge leading closer to the target
+  /// holds (from q_from), or nullopt.
+  std::optional<Point2> pick_target(StateId q_from, std::mt19937_64& rng) {
+    std::vector<const NbaView::Edge*> edges;
+    auto collect = [&](bool likely, bool descending) {
+      for (const NbaView::Edge& e : view_.out(q_from))
+        if ((likely ? e.likely : e.possible) && dist_[e.dst] != kUnreachable &&
+            (!descending || dist_[e.dst] < dist_[q_from]))
+          edges.push_back(&e);
+    };
+    collect(true, true);
+    if (edges.empty()) collect(false, true);
+    if (edges.empty()) collect(true, false);  // at the target: any edge that can come back
+    if (edges.empty()) return std::nullopt;
+    const NbaView::Edge& e =
+        *edges[std::uniform_int_distribution<std::size_t>(0, edges.size() - 1)(rng)];
+    const auto& cubes = e.guard.cubes;
+    if (cubes.empty()) return std::nullopt;
+    const automata::Cube& c = cubes[std::uniform_int_distribution<std::size_t>(0, cubes.size() - 1)(rng)];
+    std::vector<std::size_t> pos;
+    for (std::size_t i = 0; i < 64; ++i)
+      if (c.pos >> i & 1) pos.push_back(i);
+    if (pos.empty()) return std::nullopt;  // only negations: uniform sampling does it
+    std::size_t i = pos[std::uniform_int_distribution<std::size_t>(0, pos.size() - 1)(rng)];
+    return ws_.sample_where(i, rng);
+  }
+
+  const NbaView& view_;
+  const Workspace& ws_;
+  const PlannerParams& p_;
+  std::vector<int> dist_;
+  std::vector<Vertex> vertices_;
+  std::vector<Node> nodes_;
+  std::vector<std::vector<int>> by_state_;
+  Point2 query_;
+  ompl::NearestNeighborsGNATNoThreadSafety<int> nn_;
+  std::vector<std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<int>>> nn_state_;
+};
+
+}  // namespace
+
+struct TlRrtStar::Impl {
+  /// A suffix tree rooted at an accepting prefix node.
+  struct Suffix {
+    int goal;  // prefix node
+    std::unique_ptr<ProductTree> tree;
+    std::vector<std::pair<int, double>> closings;  // (suffix node, closing length)
+  };
+
+  Impl(const automata::Nba& nba, const Workspace& ws, Point2 start, const PlannerParams& p)
+      : ws(ws), params(p), view(nba, ws), start(start),
+        rng(static_cast<std::uint64_t>(p.seed)) {
+    std::vector<int> to_acc(view.num_states());
+    for (StateId q = 0; q < view.num_states(); ++q) to_acc[q] = view.bias_to_acceptance(q);
+    prefix = std::make_unique<ProductTree>(view, ws, params, to_acc);
+    start_valid = ws.valid(start);
+    if (start_valid) {
+      roots = view.advance(view.initial(), {ws.label(start)});
+      prefix->add_root(start, roots);
+      for (std::size_t i = 0; i < roots.size(); ++i) on_prefix_node(static_cast<int>(i));
+    }
+    feasible = start_valid && std::any_of(roots.begin(), roots.end(), [&](StateId q) {
+                 return view.distance_to_acceptance(q) != kUnreachable;
+               });
+  }
+
+  void on_prefix_node(int ni) {
+    StateId q = prefix->node(ni).q;
+    if (!view.accepting(q)) return;
+    if (std::find(view.recurrent_accepting().begin(), view.recurrent_accepting().end(), q) ==
+        view.recurrent_accepting().end())
+      return;
+    // Keep candidates apart: one per NBA state and step-size neighbourhood.
+    Point2 x = prefix->vertex(prefix->node(ni).vertex).x;
+    for (int g : goals)
+      if (prefix->node(g).q == q &&
+          distance(prefix->vertex(prefix->node(g).vertex).x, x) < params.step_size)
+        return;
+    goals.push_back(ni);
+  }
+
+  Suffix& suffix_for(int goal) {
+    for (Suffix& s : suffixes)
+      if (s.goal == goal) return s;
+    StateId qf = prefix->node(goal).q;
+    Point2 xf = prefix->vertex(prefix->node(goal).vertex).x;
+    // Bias toward coming back to qf; qf itself counts as the length of the
+    // shortest cycle through it, so the tree first leaves it.
+    std::vector<int> d = view.distances_to(qf);
+    int cycle = kUnreachable;
+    for (const NbaView::Edge& e : view.out(qf))
+      if (e.possible && d[e.dst] != kUnreachable) cycle = std::min(cycle, d[e.dst] + 1);
+    d[qf] = cycle;
+    auto tree = std::make_unique<ProductTree>(view, ws, params, d);
+    tree->add_root(xf, {qf});
+    suffixes.push_back({goal, std::move(tree), {}});
+    Suffix& s = suffixes.back();
+    // Staying put closes the loop when qf loops on L(xf).
+    std::vector<StateId> stay = view.advance(qf, {ws.label(xf)});
+    if (std::binary_search(stay.begin(), stay.end(), qf)) s.closings.push_back({0, 0.0});
+    ++stats.suffix_trees;
+    return s;
+  }
+
+  void check_closing(Suffix& s, int ni) {
+    const ProductTree& t = *s.tree;
+    Point2 x = t.vertex(t.node(ni).vertex).x;
+    StateId qf = prefix->node(s.goal).q;
+    Point2 xf = prefix->vertex(prefix->node(s.goal).vertex).x;
+    double d = distance(x, xf);
+    if (d > params.near_radius || !ws.valid(x, xf)) return;
+    std::vector<StateId> next = view.advance(t.node(ni).q, segment_letters(ws, x, xf));
+    if (std::binary_search(next.begin(), next.end(), qf)) s.closings.push_back({ni, d});
+  }
+
+  /// The current top candidates (by prefix cost) that get suffix trees.
+  std::vector<int> active_goals() const {
+    std::vector<int> g = goals;
+    std::stable_sort(g.begin(), g.end(),
+                     [&](int a, int b) { return prefix->node(a).cost < prefix->node(b).cost; });
+    if (g.size() > static_cast<std::size_t>(params.suffix_candidates))
+      g.resize(static_cast<std::size_t>(params.suffix_candidates));
+    return g;
+  }
+
+  void update_best(double now) {
+    double best_cost = best.empty() ? INFINITY : best.cost;
+    const Suffix* bs = nullptr;
+    std::pair<int, double> bc{-1, 0};
+    double bt = INFINITY;
+    for (const Suffix& s : suffixes) {
+      for (const auto& c : s.closings) {
+        double cyc = s.tree->node(c.first).cost + c.second;
+        double total = prefix->node(s.goal).cost + params.beta * cyc;
+        if (total < bt - kEps) bt = total, bs = &s, bc = c;
+      }
+    }
+    if (!bs || bt >= best_cost - kEps) {
+      if (bs && !best.empty()) refresh_best(*bs, bc);  // same plan, costs may have dropped
+      return;
+    }
+    refresh_best(*bs, bc);
+    if (stats.first_solution_seconds < 0) {
+      stats.first_solution_seconds = now;
+      stats.first_solution_iteration = stats.iterations;
+    }
+    stats.history.push_back({stats.iterations, now, best.cost});
+  }
+
+  void refresh_best(const Suffix& s, std::pair<int, double> closing) {
+    Lasso l;
+    l.prefix = prefix->path_to(s.goal);
+    l.suffix = s.tree->path_to(closing.first);
+    l.prefix_cost = prefix->node(s.goal).cost;
+    l.suffix_cost = s.tree->node(closing.first).cost + closing.second;
+    l.cost = l.prefix_cost + params.beta * l.suffix_cost;
+    if (best.empty() || l.cost <= best.cost + kEps) best = std::move(l);
+  }
+
+  PlanStatus solve(const Termination& t) {
+    if (!feasible) return PlanStatus::kInfeasible;
+    auto t0 = std::chrono::steady_clock::now();
+    double base = stats.seconds;
+    std::uint64_t done = 0;
+    while (done < t.iterations) {
+      for (int ni : prefix->grow(rng)) on_prefix_node(ni);
+      ++done;
+      ++stats.iterations;
+      for (int g : active_goals()) {
+        Suffix& s = suffix_for(g);
+        for (int ni : s.tree->grow(rng)) check_closing(s, ni);
+        ++done;
+        ++stats.iterations;
+      }
+      double now = base + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if ((stats.iterations & 15) == 0 || best.empty()) update_best(now);
+      if (now - base >= t.seconds) break;
+    }
+    stats.seconds = base + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    update_best(stats.seconds);
+    stats.prefix_nodes = prefix->num_nodes();
+    stats.suffix_nodes = 0;
+    for (const Suffix& s : suffixes) stats.suffix_nodes += s.tree->num_nodes();
+    return best.empty() ? PlanStatus::kTimeout : PlanStatus::kExact;
+  }
+
+  std::string dump() const {
+    std::ostringstream ss;
+    ss << "goals " << goals.size() << " suffixes " << suffixes.size() << "\n";
+    for (const Suffix& s : suffixes) {
+      ss << " goal node " << s.goal << " q " << prefix->node(s.goal).q << " at " << prefix->vertex(prefix->node(s.goal).vertex).x.x << "," << prefix->vertex(prefix->node(s.goal).vertex).x.y << " nodes " << s.tree->num_nodes() << " closings " << s.closings.size() << " per state:";
+      for (StateId q = 0; q < view.num_states(); ++q) ss << " " << s.tree->nodes_in(q).size();
+      ss << "\n";
+    }
+    return ss.str();
+  }
+
+  std::string explain() const {
+    std::ostringstream ss;
+    if (!start_valid) return "the start position is in collision or outside the map";
+    if (!feasible) {
+      ss << "no accepting cycle of the automaton is reachable through guards this map can satisfy";
+      std::mt19937_64 probe(0);
+      std::string missing;
+      for (std::size_t i = 0; i < ws.props().size(); ++i)
+        if (!ws.sample_where(i, probe)) missing += (missing.empty() ? "" : ", ") + ltl::to_string(ws.props()[i]);
+      if (!missing.empty()) ss << "; propositions that hold nowhere on the map: " << missing;
+      return ss.str();
+    }
+    if (!best.empty()) return "a plan was found";
+    // The prefix tree's closest NBA state and the edges it still needs.
+    StateId qbest = 0;
+    int dbest = kUnreachable;
+    for (StateId q = 0; q < view.num_states(); ++q)
+      if (!prefix->nodes_in(q).empty() && view.distance_to_acceptance(q) < dbest)
+        dbest = view.distance_to_acceptance(q), qbest = q;
+    if (goals.empty()) {
+      ss << "no accepting state reached: the prefix tree got to NBA state " << qbest << " ("
+         << dbest << " edge(s) from acceptance)";
+    } else {
+      ss << "accepting states reached, but no suffix cycle closed back to them";
+    }
+    ss << "; try more iterations or time";
+    return ss.str();
+  }
+
+  const Workspace& ws;
+  PlannerParams params;
+  NbaView view;
+  Point2 start;
+  std::mt19937_64 rng;
+  bool start_valid = false;
+  bool feasible = false;
+  std::vector<StateId> roots;
+  std::unique_ptr<ProductTree> prefix;
+  std::vector<int> goals;
+  std::vector<Suffix> suffixes;
+  Lasso best;
+  PlannerStats stats;
+};
+
+TlRrtStar::TlRrtStar(const automata::Nba& nba, const Workspace& ws, Point2 start,
+                     const PlannerParams& params)
+    : impl_(std::make_unique<Impl>(nba, ws, start, params)) {}
+TlRrtStar::~TlRrtStar() = default;
+PlanStatus TlRrtStar::solve(const Termination& t) { return impl_->solve(t); }
+const Lasso& TlRrtStar::best() const { return impl_->best; }
+const PlannerStats& TlRrtStar::stats() const { return impl_->stats; }
+std::string TlRrtStar::explain() const { return impl_->explain(); }
+std::string TlRrtStar::describe() const { return impl_->dump(); }
+
+}  // namespace vrpc::planner
