@@ -1,7 +1,5 @@
 #include "compiler/world/map_loader.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,21 +12,10 @@
 
 #include "compiler/world/map_check.h"
 #include "compiler/world/pgm.h"
+#include "compiler/world/yaml_reader.h"
 
 namespace vrpc::world {
 namespace {
-
-std::string fmt_num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
-
-std::string join(const std::vector<std::string>& xs) {
-  std::string out;
-  for (std::size_t i = 0; i < xs.size(); ++i) out += (i ? ", " : "") + xs[i];
-  return out;
-}
 
 bool is_identifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -44,281 +31,16 @@ bool is_ltl_keyword(const std::string& s) {
   return kw.count(s) > 0;
 }
 
-/// One key: value entry of a YAML mapping.
-struct Field {
-  std::string key;
-  YAML::Node key_node;
-  YAML::Node value;
-};
-
-/// The entries of a mapping, looked up by key without yaml-cpp's
-/// insert-on-access.
-struct Fields {
-  YAML::Node node;
-  std::vector<Field> entries;
-  const Field* get(const std::string& key) const {
-    for (const Field& f : entries)
-      if (f.key == key) return &f;
-    return nullptr;
-  }
-};
-
-class Loader {
+/// The map-specific reading on top of the typed readers.
+class Loader : private YamlReader {
  public:
   Loader(std::shared_ptr<const SourceFile> file, const MapLoadOptions& opts)
-      : file_(std::move(file)), opts_(opts) {}
+      : YamlReader(std::move(file)), opts_(opts) {}
 
   MapParse run();
 
  private:
-  // ---- locations ----
-  std::uint32_t offset(const YAML::Mark& m) const {
-    if (m.is_null() || m.line < 0) return 0;
-    std::uint32_t line = static_cast<std::uint32_t>(m.line) + 1;
-    if (line > file_->line_count()) return static_cast<std::uint32_t>(file_->text().size());
-    std::string_view lt = file_->line_text(line);
-    std::size_t base = lt.data() - file_->text().data();
-    return static_cast<std::uint32_t>(base + std::min<std::size_t>(m.column, lt.size()));
-  }
-
-  /// The span of a node: a scalar's token, a flow collection's brackets,
-  /// one character for a block collection.
-  Span span(const YAML::Node& n) const {
-    std::uint32_t b = offset(n.Mark());
-    const std::string& t = file_->text();
-    std::uint32_t e = b;
-    if (b >= t.size()) return {b, b};
-    char c = t[b];
-    if (c == '[' || c == '{') {
-      int depth = 0;
-      char quote = 0;
-      for (std::uint32_t i = b; i < t.size(); ++i) {
-        char ch = t[i];
-        if (quote) {
-          if (ch == quote) quote = 0;
-        } else if (ch == '"' || ch == '\'') {
-          quote = ch;
-        } else if (ch == '[' || ch == '{') {
-          ++depth;
-        } else if (ch == ']' || ch == '}') {
-          if (--depth == 0) return {b, i + 1};
-        }
-      }
-      return {b, b + 1};
-    }
-    if (!n.IsScalar()) return {b, b + 1};
-    if (c == '"' || c == '\'') {
-      for (std::uint32_t i = b + 1; i < t.size() && t[i] != '\n'; ++i)
-        if (t[i] == c) return {b, i + 1};
-      return {b, b + 1};
-    }
-    while (e < t.size()) {
-      char ch = t[e];
-      if (ch == '\n' || ch == ',' || ch == ']' || ch == '}') break;
-      if (ch == '#' && e > b && t[e - 1] == ' ') break;
-      if (ch == ':' && (e + 1 >= t.size() || t[e + 1] == ' ' || t[e + 1] == '\n')) break;
-      ++e;
-    }
-    while (e > b && t[e - 1] == ' ') --e;
-    return {b, std::max(e, b + 1)};
-  }
-
-  Diagnostic& error(const YAML::Node& n, std::string msg) {
-    return diags_.error(file_, span(n), std::move(msg));
-  }
-  void note(Diagnostic& d, const Span& where, std::string msg) {
-    Diagnostic n;
-    n.severity = Severity::kNote;
-    n.message = std::move(msg);
-    n.file = file_;
-    n.span = where;
-    d.notes.push_back(std::move(n));
-  }
-
-  // ---- typed readers; each reports its own error and returns nullopt ----
-  std::optional<Fields> fields(const YAML::Node& n, const std::string& what,
-                               const std::vector<std::string>& allowed) {
-    if (!n.IsMap()) {
-      error(n, what + " must be a mapping of keys to values");
-      return std::nullopt;
-    }
-    Fields fs{n, {}};
-    for (auto it = n.begin(); it != n.end(); ++it) {
-      if (!it->first.IsScalar()) {
-        error(it->first, "keys of " + what + " must be plain names");
-        continue;
-      }
-      std::string key = it->first.Scalar();
-      if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
-        std::string close = closest_match(key, allowed);
-        std::string msg = "unknown key '" + key + "' in " + what;
-        msg +=
-            close.empty() ? "; keys here are " + join(allowed) : "; did you mean '" + close + "'?";
-        error(it->first, msg);
-        continue;
-      }
-      if (const Field* prev = fs.get(key)) {
-        Diagnostic& d = error(it->first, "duplicate key '" + key + "' in " + what);
-        note(d, span(prev->key_node), "first given here");
-        continue;
-      }
-      fs.entries.push_back({key, it->first, it->second});
-    }
-    return fs;
-  }
-
-  const Field* require(const Fields& fs, const std::string& key, const std::string& what) {
-    const Field* f = fs.get(key);
-    if (!f) error(fs.node, what + " needs a '" + key + "'");
-    return f;
-  }
-
-  std::optional<double> number(const YAML::Node& n, const std::string& what) {
-    if (n.IsScalar()) {
-      const std::string& s = n.Scalar();
-      char* end = nullptr;
-      double v = std::strtod(s.c_str(), &end);
-      if (!s.empty() && end == s.c_str() + s.size()) {
-        if (std::isfinite(v)) return v;
-        error(n, what + " must be a finite number, got '" + s + "'");
-        return std::nullopt;
-      }
-      error(n, what + " must be a number, got '" + s + "'");
-      return std::nullopt;
-    }
-    error(n, what + " must be a number");
-    return std::nullopt;
-  }
-
-  std::optional<double> positive(const YAML::Node& n, const std::string& what) {
-    std::optional<double> v = number(n, what);
-    if (v && *v <= 0) {
-      error(n, what + " must be positive, got " + n.Scalar());
-      return std::nullopt;
-    }
-    return v;
-  }
-
-  std::optional<long> integer(const YAML::Node& n, const std::string& what) {
-    if (n.IsScalar()) {
-      const std::string& s = n.Scalar();
-      char* end = nullptr;
-      long v = std::strtol(s.c_str(), &end, 10);
-      if (!s.empty() && end == s.c_str() + s.size()) return v;
-      error(n, what + " must be an integer, got '" + s + "'");
-      return std::nullopt;
-    }
-    error(n, what + " must be an integer");
-    return std::nullopt;
-  }
-
-  std::optional<bool> boolean(const YAML::Node& n, const std::string& what) {
-    if (n.IsScalar()) {
-      const std::string& s = n.Scalar();
-      if (s == "true" || s == "True") return true;
-      if (s == "false" || s == "False") return false;
-      error(n, what + " must be true or false, got '" + s + "'");
-      return std::nullopt;
-    }
-    error(n, what + " must be true or false");
-    return std::nullopt;
-  }
-
-  std::optional<std::string> string(const YAML::Node& n, const std::string& what) {
-    if (n.IsScalar() && !n.Scalar().empty()) return n.Scalar();
-    error(n, what + " must be a non-empty string");
-    return std::nullopt;
-  }
-
-  /// A name usable as a proposition of the mission language.
-  std::optional<std::string> prop_name(const YAML::Node& n, const std::string& what) {
-    std::optional<std::string> s = string(n, what);
-    if (!s) return s;
-    if (!is_identifier(*s)) {
-      error(n, what + " '" + *s +
-                   "' is not a name the mission language can use (letters, digits, _; not "
-                   "starting with a digit)");
-      return std::nullopt;
-    }
-    if (is_ltl_keyword(*s)) {
-      error(n, what + " '" + *s + "' is an operator or constant of the mission language");
-      return std::nullopt;
-    }
-    return s;
-  }
-
-  bool sequence(const YAML::Node& n, const std::string& what) {
-    if (n.IsSequence()) return true;
-    error(n, what + " must be a list");
-    return false;
-  }
-
-  std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& what,
-                                             std::size_t count, const std::string& shape) {
-    if (!n.IsSequence() || n.size() != count) {
-      error(n, what + " must be " + shape);
-      return std::nullopt;
-    }
-    std::vector<double> out;
-    for (std::size_t i = 0; i < count; ++i) {
-      std::optional<double> v = number(n[i], what);
-      if (!v) return std::nullopt;
-      out.push_back(*v);
-    }
-    return out;
-  }
-
-  std::optional<Point> point(const YAML::Node& n, const std::string& what) {
-    auto v = numbers(n, what, 2, "a point [x, y]");
-    if (!v) return std::nullopt;
-    return Point{(*v)[0], (*v)[1]};
-  }
-
-  /// A ring of at least 3 vertices, simple, with positive area; returned
-  /// counterclockwise.
-  std::optional<Polygon> polygon(const YAML::Node& n, const std::string& what) {
-    if (!n.IsSequence()) {
-      error(n, what + " polygon must be a list of points [x, y]");
-      return std::nullopt;
-    }
-    Polygon poly;
-    for (std::size_t i = 0; i < n.size(); ++i) {
-      std::optional<Point> p = point(n[i], what + " vertex");
-      if (!p) return std::nullopt;
-      poly.push_back(*p);
-    }
-    if (poly.size() >= 2 && poly.front() == poly.back())
-      poly.pop_back();  // closed ring written out
-    if (poly.size() < 3) {
-      error(n, what + " polygon has " + std::to_string(poly.size()) +
-                   " vertices; a polygon needs "
-                   "at least 3");
-      return std::nullopt;
-    }
-    for (std::size_t i = 0; i < poly.size(); ++i)
-      if (poly[i] == poly[(i + 1) % poly.size()]) {
-        error(n[i], what + " polygon repeats vertex (" + fmt_num(poly[i].x) + ", " +
-                        fmt_num(poly[i].y) + ")");
-        return std::nullopt;
-      }
-    SelfIntersection si = find_self_intersection(poly);
-    if (si.edge_a >= 0 || !is_simple(poly)) {
-      if (si.edge_a < 0) si = {0, 0, poly[0]};
-      Diagnostic& d =
-          error(n, what + " polygon intersects itself: edges " + std::to_string(si.edge_a + 1) +
-                       " and " + std::to_string(si.edge_b + 1) + " meet at (" +
-                       fmt_num(si.where.x) + ", " + fmt_num(si.where.y) + ")");
-      note(d, span(n[si.edge_b]), "edge " + std::to_string(si.edge_b + 1) + " starts here");
-      return std::nullopt;
-    }
-    double area = signed_area(poly);
-    if (area == 0) {
-      error(n, what + " polygon has zero area");
-      return std::nullopt;
-    }
-    if (area < 0) std::reverse(poly.begin(), poly.end());
-    return poly;
-  }
+  std::optional<std::string> prop_name(const YAML::Node& n, const std::string& what);
 
   // ---- sections ----
   bool header(const Fields& top);
@@ -333,12 +55,25 @@ class Loader {
   void robot(const Field& f);
   void start(const Field& f);
 
-  std::shared_ptr<const SourceFile> file_;
   MapLoadOptions opts_;
-  Diagnostics diags_;
   Map map_;
-  bool have_bounds_ = false;
 };
+
+std::optional<std::string> Loader::prop_name(const YAML::Node& n, const std::string& what) {
+  std::optional<std::string> s = string(n, what);
+  if (!s) return s;
+  if (!is_identifier(*s)) {
+    error(n, what + " '" + *s +
+                 "' is not a name the mission language can use (letters, digits, _; not "
+                 "starting with a digit)");
+    return std::nullopt;
+  }
+  if (is_ltl_keyword(*s)) {
+    error(n, what + " '" + *s + "' is an operator or constant of the mission language");
+    return std::nullopt;
+  }
+  return s;
+}
 
 MapParse Loader::run() {
   MapParse out;
@@ -417,13 +152,12 @@ void Loader::bounds(const Field& f) {
   std::optional<Point> a = point(lo->value, "bounds min"), b = point(hi->value, "bounds max");
   if (!a || !b) return;
   if (!(a->x < b->x && a->y < b->y)) {
-    error(hi->value, "bounds max (" + fmt_num(b->x) + ", " + fmt_num(b->y) +
-                         ") must be above and right of min (" + fmt_num(a->x) + ", " +
-                         fmt_num(a->y) + ")");
+    error(hi->value, "bounds max (" + format_number(b->x) + ", " + format_number(b->y) +
+                         ") must be above and right of min (" + format_number(a->x) + ", " +
+                         format_number(a->y) + ")");
     return;
   }
   map_.bounds = {*a, *b};
-  have_bounds_ = true;
 }
 
 void Loader::walls(const Field& f, double thickness) {
@@ -463,8 +197,8 @@ void Loader::walls(const Field& f, double thickness) {
       if (!p)
         ok = false;
       else if (!pts.empty() && pts.back() == *p) {
-        error(line->value[k],
-              what + " line repeats point (" + fmt_num(p->x) + ", " + fmt_num(p->y) + ")");
+        error(line->value[k], what + " line repeats point (" + format_number(p->x) + ", " +
+                                  format_number(p->y) + ")");
         ok = false;
       } else {
         pts.push_back(*p);
@@ -544,7 +278,7 @@ void Loader::occupancy(const Field& f) {
     const Field* at = fs->get("free_thresh") ? fs->get("free_thresh") : fs->get("occupied_thresh");
     error(at ? at->value : f.value,
           "occupancy thresholds need 0 <= free_thresh < occupied_thresh <= 1; got free_thresh " +
-              fmt_num(fr) + ", occupied_thresh " + fmt_num(occ));
+              format_number(fr) + ", occupied_thresh " + format_number(occ));
     ok = false;
   }
   if (const Field* x = fs->get("negate")) {
@@ -782,8 +516,8 @@ void Loader::terrain(const Field& f) {
         std::optional<double> v = positive(s->value, what + " step_height");
         if (!v) continue;
         if (*v > t.rise) {
-          error(s->value,
-                what + " step_height " + fmt_num(*v) + " exceeds its rise " + fmt_num(t.rise));
+          error(s->value, what + " step_height " + format_number(*v) + " exceeds its rise " +
+                              format_number(t.rise));
           continue;
         }
         t.step_height = *v;
