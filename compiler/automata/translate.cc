@@ -11,6 +11,7 @@
 #include "compiler/automata/ltl_to_tgba.h"
 #include "compiler/automata/simulation.h"
 #include "compiler/automata/tgba.h"
+#include "compiler/automata/wdba.h"
 #include "compiler/ltl/simplify.h"
 
 namespace vrpc::automata {
@@ -58,9 +59,27 @@ Nba reduce_ba(const Nba& b) {
   return nba_of_state_based_tgba(remerge(t));
 }
 
-}  // namespace
+Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba);
 
-Nba translate(ltl::Formula f, const TranslateOptions& opts) {
+/// Replaces `b` by the minimal WDBA of its language when that is smaller and
+/// exact: always for syntactic obligations, otherwise when the two language
+/// inclusions hold (checked against the automaton of !f, as Spot's
+/// `minimize_obligation` does).
+void try_minimize_obligation(ltl::Formula f, ltl::Formula g, Nba& b, const TranslateOptions& opts) {
+  auto w = minimize_wdba(b, 4 * b.num_states() + 16);
+  if (!w) return;
+  Nba wr = reduce_ba(*w);
+  if (wr.num_states() > b.num_states() ||
+      (wr.num_states() == b.num_states() && wr.num_edges() >= b.num_edges()))
+    return;
+  if (!f.is_syntactic_obligation() && !g.is_syntactic_obligation()) {
+    Nba neg = translate_impl(ltl::Formula::Not(f), opts, false);
+    if (!intersection_empty(*w, neg) || !intersection_empty(b, complement_weak_dba(*w))) return;
+  }
+  b = std::move(wr);
+}
+
+Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba) {
   ensure_bdd_init();
   ltl::Formula g = opts.simplify ? ltl::simplify(f) : ltl::nnf(f);
   Tgba t = ltl_to_tgba(g, opts.simplify);
@@ -72,9 +91,18 @@ Nba translate(ltl::Formula f, const TranslateOptions& opts) {
     t = scc_filter(t);  // degeneralize needs marks confined to accepting SCCs
   }
   Nba b = degeneralize(t);
-  if (opts.reduce) b = reduce_ba(b);
+  if (opts.reduce) {
+    b = reduce_ba(b);
+    if (try_wdba && b.num_states() > 1) try_minimize_obligation(f, g, b, opts);
+  }
   b.aps = ltl::atomic_propositions(f);
   return b;
+}
+
+}  // namespace
+
+Nba translate(ltl::Formula f, const TranslateOptions& opts) {
+  return translate_impl(f, opts, true);
 }
 
 }  // namespace vrpc::automata

@@ -1,5 +1,6 @@
 #include "compiler/ltl/simplify.h"
 
+#include <algorithm>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -246,9 +247,30 @@ F s_G(F x) {
       return s_G(s_or({x[0], x[1]}));
     case Op::kX:
       return s_X(s_G(x[0]));
+    case Op::kF:
+      // G F(a & e) = G F a & G e for eventual e (G F e makes e hold at every
+      // position, since e at j implies e at every earlier position).
+      if (x[0].kind() == Op::kAnd) {
+        std::vector<F> keep, out;
+        for (F k : x[0].children()) (k.is_eventual() ? out : keep).push_back(k);
+        if (out.empty()) break;
+        for (F& e : out) e = s_G(e);
+        out.push_back(s_G(s_F(F::And(keep))));
+        return s_and(std::move(out));
+      }
+      break;
     case Op::kAnd: {
+      // G(a & u) = G a & u for universal u; G(a & e) = G a & G e for
+      // eventual e (kept apart: G e is suspendable).
       std::vector<F> keep, out;
-      for (F k : x.children()) (k.is_universal() ? out : keep).push_back(k);
+      for (F k : x.children()) {
+        if (k.is_universal())
+          out.push_back(k);
+        else if (k.is_eventual())
+          out.push_back(s_G(k));
+        else
+          keep.push_back(k);
+      }
       if (out.empty()) break;
       out.push_back(s_G(F::And(keep)));
       return s_and(std::move(out));
@@ -327,6 +349,40 @@ F prune(Op op, F built) {
   return is_and ? F::And(std::move(out)) : F::Or(std::move(out));
 }
 
+/// Pairs a binary temporal child with a unary sibling: for `|`,
+/// `(a U b) | G a` = `a W b`; for `&`, `(a R b) & F a` = `a M b` and
+/// `(a W b) & F b` = `a U b`. Returns `built` unchanged when nothing pairs.
+F pair_up(Op op, F built) {
+  if (built.kind() != op) return built;
+  std::vector<F> kids = built.children();
+  auto find = [&](F g) { return std::find(kids.begin(), kids.end(), g); };
+  bool changed = false;
+  for (std::size_t i = 0; i < kids.size(); ++i) {
+    F k = kids[i];
+    F partner, repl;
+    if (op == Op::kOr && k.kind() == Op::kU) {
+      partner = F::G(k[0]);
+      repl = F::W(k[0], k[1]);
+    } else if (op == Op::kAnd && k.kind() == Op::kR) {
+      partner = F::F(k[0]);
+      repl = F::M(k[0], k[1]);
+    } else if (op == Op::kAnd && k.kind() == Op::kW) {
+      partner = F::F(k[1]);
+      repl = F::U(k[0], k[1]);
+    } else {
+      continue;
+    }
+    auto it = find(partner);
+    if (it == kids.end()) continue;
+    kids[i] = repl;
+    kids.erase(it);
+    changed = true;
+    i = static_cast<std::size_t>(-1);  // restart: indices moved
+  }
+  if (!changed) return built;
+  return op == Op::kAnd ? s_and(std::move(kids)) : s_or(std::move(kids));
+}
+
 F s_and(std::vector<F> kids) {
   F built = F::And(std::move(kids));
   if (built.kind() != Op::kAnd) return built;
@@ -334,7 +390,7 @@ F s_and(std::vector<F> kids) {
   for (F k : built.children()) {
     if (k.kind() == Op::kF && k[0].kind() == Op::kG)
       fgs.push_back(k[0][0]);
-    else if (k.kind() == Op::kG)
+    else if (k.kind() == Op::kG && !k[0].is_eventual())
       gs.push_back(k[0]);
     else if (k.kind() == Op::kX)
       xs.push_back(k[0]);
@@ -366,6 +422,7 @@ F s_and(std::vector<F> kids) {
     built = F::And(rest);
     if (built.kind() != Op::kAnd) return built;
   }
+  built = pair_up(Op::kAnd, built);
   return prune(Op::kAnd, built);
 }
 
@@ -407,6 +464,7 @@ F s_or(std::vector<F> kids) {
     built = F::Or(rest);
     if (built.kind() != Op::kOr) return built;
   }
+  built = pair_up(Op::kOr, built);
   return prune(Op::kOr, built);
 }
 

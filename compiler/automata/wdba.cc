@@ -1,0 +1,301 @@
+#include "compiler/automata/wdba.h"
+
+#include <algorithm>
+#include <deque>
+#include <map>
+#include <unordered_map>
+#include <vector>
+
+#include "compiler/automata/bdd_dict.h"
+#include "compiler/automata/tgba.h"
+
+namespace vrpc::automata {
+
+namespace {
+
+using Adj = std::vector<std::vector<std::uint32_t>>;
+
+/// Tarjan SCCs over every node of `adj` (iterative); returns the component
+/// of each node.
+std::vector<int> scc_all(const Adj& adj, int& count) {
+  const std::size_t n = adj.size();
+  std::vector<int> index(n, -1), low(n, 0), comp(n, -1);
+  std::vector<bool> on(n, false);
+  std::vector<std::uint32_t> stack;
+  std::vector<std::pair<std::uint32_t, std::size_t>> call;
+  int counter = 0;
+  count = 0;
+  for (std::uint32_t root = 0; root < n; ++root) {
+    if (index[root] >= 0) continue;
+    auto push = [&](std::uint32_t s) {
+      index[s] = low[s] = counter++;
+      stack.push_back(s);
+      on[s] = true;
+      call.emplace_back(s, 0);
+    };
+    push(root);
+    while (!call.empty()) {
+      auto& [s, next] = call.back();
+      if (next < adj[s].size()) {
+        std::uint32_t d = adj[s][next++];
+        if (index[d] < 0)
+          push(d);
+        else if (on[d])
+          low[s] = std::min(low[s], index[d]);
+        continue;
+      }
+      std::uint32_t done = s;
+      call.pop_back();
+      if (!call.empty()) low[call.back().first] = std::min(low[call.back().first], low[done]);
+      if (low[done] == index[done]) {
+        std::uint32_t x;
+        do {
+          x = stack.back();
+          stack.pop_back();
+          on[x] = false;
+          comp[x] = count;
+        } while (x != done);
+        ++count;
+      }
+    }
+  }
+  return comp;
+}
+
+}  // namespace
+
+std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states) {
+  ensure_bdd_init();
+  // ---- subset construction ----
+  std::map<std::vector<StateId>, StateId> id;
+  std::vector<std::vector<StateId>> sets;
+  Nba d;
+  d.aps = a.aps;
+  std::deque<StateId> todo;
+  auto get = [&](std::vector<StateId> s) -> StateId {
+    auto [it, fresh] = id.emplace(s, 0);
+    if (fresh) {
+      it->second = d.add_state(false);
+      sets.push_back(std::move(s));
+      todo.push_back(it->second);
+    }
+    return it->second;
+  };
+  d.initial = get({a.initial});
+  while (!todo.empty()) {
+    if (sets.size() > max_states) return std::nullopt;
+    StateId p = todo.front();
+    todo.pop_front();
+    std::vector<const NbaEdge*> edges;
+    for (StateId q : sets[p])
+      for (const NbaEdge& e : a.out[q]) edges.push_back(&e);
+    // Atoms of the letter space induced by the guards.
+    std::vector<bdd> atoms;
+    bdd any = bddfalse;
+    for (const NbaEdge* e : edges) any |= e->guard;
+    if (any != bddfalse) atoms.push_back(any);
+    std::vector<int> seen_guards;
+    for (const NbaEdge* e : edges) {
+      if (std::find(seen_guards.begin(), seen_guards.end(), e->guard.id()) != seen_guards.end())
+        continue;
+      seen_guards.push_back(e->guard.id());
+      std::vector<bdd> next;
+      for (const bdd& at : atoms) {
+        bdd in = at & e->guard, out = at - e->guard;
+        if (in != bddfalse) next.push_back(in);
+        if (out != bddfalse) next.push_back(out);
+      }
+      atoms = std::move(next);
+    }
+    for (const bdd& at : atoms) {
+      std::vector<StateId> succ;
+      for (const NbaEdge* e : edges)
+        if ((e->guard & at) != bddfalse) succ.push_back(e->dst);
+      std::sort(succ.begin(), succ.end());
+      succ.erase(std::unique(succ.begin(), succ.end()), succ.end());
+      StateId t = get(std::move(succ));
+      d.add_edge(p, t, at);
+    }
+  }
+  const std::size_t n = d.num_states();
+  // ---- weak acceptance ----
+  Adj dadj(n);
+  for (StateId p = 0; p < n; ++p)
+    for (const NbaEdge& e : d.out[p]) dadj[p].push_back(e.dst);
+  int ncomp = 0;
+  std::vector<int> comp = scc_all(dadj, ncomp);
+  // Product nodes (subset, state of a) inside each component.
+  std::map<std::pair<StateId, StateId>, std::uint32_t> pid;
+  std::vector<std::pair<StateId, StateId>> pnode;
+  for (StateId p = 0; p < n; ++p)
+    for (StateId q : sets[p]) {
+      pid.emplace(std::make_pair(p, q), static_cast<std::uint32_t>(pnode.size()));
+      pnode.emplace_back(p, q);
+    }
+  Adj padj(pnode.size());
+  for (std::uint32_t i = 0; i < pnode.size(); ++i) {
+    auto [p, q] = pnode[i];
+    for (const NbaEdge& de : d.out[p]) {
+      if (comp[de.dst] != comp[p]) continue;
+      for (const NbaEdge& ae : a.out[q])
+        if ((ae.guard & de.guard) != bddfalse) {
+          auto it = pid.find({de.dst, ae.dst});
+          if (it != pid.end()) padj[i].push_back(it->second);
+        }
+    }
+  }
+  int npcomp = 0;
+  std::vector<int> pcomp = scc_all(padj, npcomp);
+  std::vector<bool> pcomp_cycle(npcomp, false), pcomp_acc(npcomp, false);
+  for (std::uint32_t i = 0; i < pnode.size(); ++i) {
+    if (a.accepting[pnode[i].second]) pcomp_acc[pcomp[i]] = true;
+    for (std::uint32_t j : padj[i])
+      if (pcomp[j] == pcomp[i]) pcomp_cycle[pcomp[i]] = true;
+  }
+  std::vector<bool> comp_acc(ncomp, false);
+  for (std::uint32_t i = 0; i < pnode.size(); ++i)
+    if (pcomp_cycle[pcomp[i]] && pcomp_acc[pcomp[i]]) comp_acc[comp[pnode[i].first]] = true;
+  std::vector<bool> comp_cycle(ncomp, false);
+  for (StateId p = 0; p < n; ++p)
+    for (std::uint32_t t : dadj[p])
+      if (comp[t] == comp[p]) comp_cycle[comp[p]] = true;
+  // ---- useful states: those reaching an accepting component ----
+  // Tarjan numbers components in reverse topological order.
+  std::vector<bool> useful_comp(ncomp, false);
+  std::vector<std::vector<StateId>> members(ncomp);
+  for (StateId p = 0; p < n; ++p) members[comp[p]].push_back(p);
+  for (int c = 0; c < ncomp; ++c) {
+    bool u = comp_acc[c] && comp_cycle[c];
+    for (StateId p : members[c])
+      for (std::uint32_t t : dadj[p])
+        if (comp[t] != c && useful_comp[comp[t]]) u = true;
+    useful_comp[c] = u;
+  }
+  // Colors (DEK'07 §4): successors first, an accepting component takes the
+  // largest even color not above its successors' minimum, a rejecting one
+  // the largest odd; a transient component takes that minimum itself, so its
+  // (irrelevant) acceptance matches what follows and Moore can merge it.
+  const int top = 2 * ncomp + 2;
+  std::vector<int> color(ncomp, top);
+  for (int c = 0; c < ncomp; ++c) {
+    if (!useful_comp[c]) continue;
+    int m = top;
+    for (StateId p : members[c])
+      for (std::uint32_t t : dadj[p])
+        if (comp[t] != c && useful_comp[comp[t]]) m = std::min(m, color[comp[t]]);
+    if (!comp_cycle[c])
+      color[c] = m;
+    else if (comp_acc[c])
+      color[c] = m % 2 == 0 ? m : m - 1;
+    else
+      color[c] = m % 2 == 1 ? m : m - 1;
+  }
+  std::vector<bool> acc(n), useful(n);
+  for (StateId p = 0; p < n; ++p) {
+    acc[p] = color[comp[p]] % 2 == 0;
+    useful[p] = useful_comp[comp[p]];
+  }
+  if (!useful[d.initial]) {
+    Nba empty;
+    empty.aps = a.aps;
+    empty.add_state(false);
+    return empty;
+  }
+  // ---- Moore minimization (signature refinement) ----
+  const int base = bdd_num_ap_vars();
+  std::vector<std::size_t> cls(n, 0);
+  std::size_t num = 0;
+  {
+    int first_acc = -1, first_rej = -1;
+    for (StateId p = 0; p < n; ++p) {
+      if (!useful[p]) continue;
+      int& slot = acc[p] ? first_acc : first_rej;
+      if (slot < 0) slot = static_cast<int>(num++);
+      cls[p] = static_cast<std::size_t>(slot);
+    }
+  }
+  for (;;) {
+    int want = base + static_cast<int>(num) + 1;
+    if (want > bdd_varnum()) bdd_extvarnum(want - bdd_varnum());
+    std::unordered_map<int, std::size_t> of_sig;
+    std::vector<std::size_t> ncls(n, 0);
+    std::vector<bdd> keep;  // holds the signatures alive
+    for (StateId p = 0; p < n; ++p) {
+      if (!useful[p]) continue;
+      bdd sig = acc[p] ? bdd_ithvar(base) : bdd_nithvar(base);
+      bdd edges = bddfalse;
+      for (const NbaEdge& e : d.out[p])
+        if (useful[e.dst]) edges |= e.guard & bdd_ithvar(base + 1 + static_cast<int>(cls[e.dst]));
+      sig &= edges;  // never false: a useful state has a useful successor
+      keep.push_back(sig);
+      auto [it, fresh] = of_sig.emplace(sig.id(), of_sig.size());
+      ncls[p] = it->second;
+    }
+    std::size_t nnum = of_sig.size();
+    bool stable = nnum == num;
+    cls = std::move(ncls);
+    num = nnum;
+    if (stable) break;
+  }
+  Nba r;
+  r.aps = a.aps;
+  std::vector<StateId> rep(num, UINT32_MAX);
+  for (StateId p = 0; p < n; ++p)
+    if (useful[p] && rep[cls[p]] == UINT32_MAX) rep[cls[p]] = p;
+  for (std::size_t c = 0; c < num; ++c) r.add_state(acc[rep[c]]);
+  r.initial = static_cast<StateId>(cls[d.initial]);
+  for (std::size_t c = 0; c < num; ++c)
+    for (const NbaEdge& e : d.out[rep[c]])
+      if (useful[e.dst])
+        r.add_edge(static_cast<StateId>(c), static_cast<StateId>(cls[e.dst]), e.guard);
+  return r;
+}
+
+bool intersection_empty(const Nba& a, const Nba& b) {
+  Tgba p;
+  p.num_sets = 2;
+  std::map<std::pair<StateId, StateId>, StateId> id;
+  std::vector<std::pair<StateId, StateId>> of;
+  std::deque<StateId> todo;
+  auto get = [&](StateId x, StateId y) {
+    auto [it, fresh] = id.emplace(std::make_pair(x, y), 0);
+    if (fresh) {
+      it->second = p.add_state();
+      of.emplace_back(x, y);
+      todo.push_back(it->second);
+    }
+    return it->second;
+  };
+  p.initial = get(a.initial, b.initial);
+  while (!todo.empty()) {
+    StateId s = todo.front();
+    todo.pop_front();
+    auto [x, y] = of[s];
+    Marks m = (a.accepting[x] ? 1 : 0) | (b.accepting[y] ? 2 : 0);
+    for (const NbaEdge& ea : a.out[x])
+      for (const NbaEdge& eb : b.out[y]) {
+        bdd g = ea.guard & eb.guard;
+        if (g != bddfalse) p.add_edge(s, get(ea.dst, eb.dst), g, m);
+      }
+  }
+  SccInfo info = compute_sccs(p);
+  for (int c = 0; c < info.count; ++c)
+    if (info.has_cycle[c] && info.marks[c] == 3) return false;
+  return true;
+}
+
+Nba complement_weak_dba(const Nba& d) {
+  Nba c = d;
+  StateId sink = c.add_state(false);
+  for (StateId s = 0; s < d.num_states(); ++s) {
+    bdd covered = bddfalse;
+    for (const NbaEdge& e : d.out[s]) covered |= e.guard;
+    if (covered != bddtrue) c.add_edge(s, sink, !covered);
+  }
+  c.add_edge(sink, sink, bddtrue);
+  for (StateId s = 0; s < c.num_states(); ++s) c.accepting[s] = !c.accepting[s];
+  if (!c.names.empty()) c.names.resize(c.num_states());
+  return c;
+}
+
+}  // namespace vrpc::automata
