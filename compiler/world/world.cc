@@ -1,5 +1,6 @@
 #include "compiler/world/world.h"
 
+#include <functional>
 #include <stdexcept>
 
 #include "compiler/ltl/print.h"
@@ -23,8 +24,11 @@ bool World::is_motion_free(Point a, Point b) const {
 }
 
 bool World::in_region(const Region& r, Point p) const {
-  std::size_t i = static_cast<std::size_t>(&r - map_.regions.data());
-  if (i < region_boxes_.size() && !region_boxes_[i].contains(p)) return false;
+  // A region of this map has a cached box; any other region is tested directly.
+  const Region* base = map_.regions.data();
+  if (std::less_equal<>()(base, &r) && std::less<>()(&r, base + map_.regions.size()) &&
+      !region_boxes_[&r - base].contains(p))
+    return false;
   return contains(r.polygon, p);
 }
 
