@@ -219,18 +219,13 @@ F s_F(F x) {
     case Op::kX:
       return s_X(s_F(x[0]));
     case Op::kOr: {
+      // F(a | e) = F a | e for eventual e; suspendable children stay inside
+      // (F(G a | G F b) needs fewer states than F G a | G F b).
       std::vector<F> keep, out;
-      for (F k : x.children()) (k.is_eventual() ? out : keep).push_back(k);
+      for (F k : x.children()) (k.is_eventual() && !suspendable(k) ? out : keep).push_back(k);
       if (out.empty()) break;
       out.push_back(s_F(F::Or(keep)));
       return s_or(std::move(out));
-    }
-    case Op::kAnd: {
-      std::vector<F> keep, out;
-      for (F k : x.children()) (suspendable(k) ? out : keep).push_back(k);
-      if (out.empty()) break;
-      out.push_back(s_F(F::And(keep)));
-      return s_and(std::move(out));
     }
     default:
       break;
@@ -409,6 +404,26 @@ F s_and(std::vector<F> kids) {
   merge(gs, [](F x) { return F::G(x); });
   merge(xs, [](F x) { return F::X(x); });
   merge(fgs, [](F x) { return F::F(F::G(x)); });
+  {
+    // F a & s = F(a & s) for suspendable s, when there is one F child (so
+    // that a disjunction of such conjunctions merges under one F).
+    std::size_t nf = 0, ns = 0;
+    for (F k : rest) {
+      if (k.kind() == Op::kF && !suspendable(k)) ++nf;
+      else if (suspendable(k)) ++ns;
+    }
+    if (nf == 1 && ns >= 1) {
+      std::vector<F> inside, others;
+      for (F k : rest) {
+        if (k.kind() == Op::kF && !suspendable(k)) inside.push_back(k[0]);
+        else if (suspendable(k)) inside.push_back(k);
+        else others.push_back(k);
+      }
+      others.push_back(F::F(F::And(inside)));
+      rest = std::move(others);
+      changed = true;
+    }
+  }
   if (changed) {
     // Rebuild the merged children through the simplifying constructors.
     for (F& k : rest) {
@@ -449,9 +464,42 @@ F s_or(std::vector<F> kids) {
       for (F g : group) rest.push_back(wrap(g));
     }
   };
-  merge(fs, [](F x) { return F::F(x); });
   merge(xs, [](F x) { return F::X(x); });
   merge(gfs, [](F x) { return F::G(F::F(x)); });
+  {
+    // F a | s = F(a | s) for suspendable s (s = F s), and a suspendable
+    // conjunction with one F child, F b & s', counts as F(b & s'): the
+    // disjunction then needs one postponing state instead of one per child.
+    std::vector<F> others, fable;
+    bool real = !fs.empty();
+    for (F k : rest) {
+      if (!suspendable(k)) {
+        others.push_back(k);
+        continue;
+      }
+      F x = k;
+      if (k.kind() == Op::kAnd) {
+        std::size_t nf = 0;
+        for (F c : k.children()) nf += c.kind() == Op::kF;
+        if (nf == 1) {
+          std::vector<F> inside;
+          for (F c : k.children()) inside.push_back(c.kind() == Op::kF ? c[0] : c);
+          x = F::And(inside);
+          real = true;
+        }
+      } else if (k.kind() == Op::kF) {
+        x = k[0];
+        real = true;
+      }
+      fable.push_back(x);
+    }
+    if (real && fs.size() + fable.size() >= 2 && !fable.empty()) {
+      for (F x : fable) fs.push_back(x);
+      rest = std::move(others);
+      changed = true;
+    }
+  }
+  merge(fs, [](F x) { return F::F(x); });
   if (changed) {
     for (F& k : rest) {
       if (k.kind() == Op::kG)
