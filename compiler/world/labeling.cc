@@ -1,6 +1,7 @@
 #include "compiler/world/labeling.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "compiler/ltl/print.h"
@@ -103,6 +104,27 @@ std::vector<LabelChange> Labeling::label_changes(Point a, Point b) const {
     prev = t;
   }
   return out;
+}
+
+std::optional<Point> Labeling::sample_where(std::size_t i, std::mt19937_64& rng,
+                                            int max_tries) const {
+  const Prop& p = resolved_.at(i);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int k = 0; k < max_tries; ++k) {
+    Point q;
+    if (p.region) {
+      q = {p.box.min.x + u(rng) * p.box.width(), p.box.min.y + u(rng) * p.box.height()};
+      if (!contains(p.region->polygon, q)) continue;
+    } else {
+      if (p.objects.empty()) return std::nullopt;
+      std::size_t j = std::uniform_int_distribution<std::size_t>(0, p.objects.size() - 1)(rng);
+      const ObjectInstance* o = p.objects[j];
+      double r = o->radius * std::sqrt(u(rng)), a = 2 * M_PI * u(rng);
+      q = {o->position.x + r * std::cos(a), o->position.y + r * std::sin(a)};
+    }
+    if (world_->is_free(q)) return q;
+  }
+  return std::nullopt;
 }
 
 Label label_at(const World& world, Point x, const std::vector<ltl::Formula>& props) {

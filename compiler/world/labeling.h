@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <random>
 #include <vector>
 
 #include "compiler/ltl/formula.h"
@@ -61,6 +62,20 @@ class Labeling {
   /// label exactly at a change point is either neighbour's (boundaries have
   /// measure zero). A zero-length segment gives one piece.
   std::vector<LabelChange> label_changes(Point a, Point b) const;
+
+  /// For a region proposition, its region; null for object propositions.
+  const Region* region_of(std::size_t i) const { return resolved_.at(i).region; }
+  /// For an object proposition, the prior instances that can make it true
+  /// (class matches, position satisfies the binding); empty for regions.
+  const std::vector<const ObjectInstance*>& instances_of(std::size_t i) const {
+    return resolved_.at(i).objects;
+  }
+  /// A collision-free robot position where props()[i] holds, drawn with
+  /// `rng`: uniform over the free part of the region, or over the free part
+  /// of the interaction disc of a uniformly chosen qualifying instance.
+  /// nullopt when the proposition holds nowhere (no qualifying instance) or
+  /// `max_tries` draws found no free point. Goal biasing for TL-RRT*.
+  std::optional<Point> sample_where(std::size_t i, std::mt19937_64& rng, int max_tries = 200) const;
 
  private:
   struct Prop {

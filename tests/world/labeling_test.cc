@@ -190,5 +190,25 @@ TEST(LabelChanges, AgreeWithDenseSamplingOnRandomSegments) {
   EXPECT_GT(pieces, 1400);
 }
 
+TEST(LabelSampling, SampleWhereAPropositionHolds) {
+  World w(shipped_map("hospital"));
+  std::vector<Formula> props = {ap("A"), Formula::object("doctor", Formula::Or(ap("B"), ap("C"))),
+                                Formula::object("doctor", ap("A")), ap("can")};
+  Labeling l(w, props);
+  EXPECT_EQ(l.region_of(0)->name, "A");
+  EXPECT_EQ(l.instances_of(1).size(), 1u);
+  EXPECT_TRUE(l.instances_of(2).empty());
+  std::mt19937_64 rng(5);
+  for (std::size_t i : {0u, 1u, 3u})
+    for (int k = 0; k < 100; ++k) {
+      std::optional<Point> p = l.sample_where(i, rng);
+      ASSERT_TRUE(p) << i;
+      EXPECT_TRUE(w.is_free(*p));
+      EXPECT_TRUE(l.label_at(*p) & (Label{1} << i)) << i;
+    }
+  // doctor^{A}: no doctor stands in A.
+  EXPECT_FALSE(l.sample_where(2, rng));
+}
+
 }  // namespace
 }  // namespace vrpc::world
