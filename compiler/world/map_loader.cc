@@ -40,6 +40,7 @@ class Loader : private YamlReader {
   MapParse run();
 
  private:
+  MapParse run_unguarded();
   std::optional<std::string> prop_name(const YAML::Node& n, const std::string& what);
 
   // ---- sections ----
@@ -76,6 +77,19 @@ std::optional<std::string> Loader::prop_name(const YAML::Node& n, const std::str
 }
 
 MapParse Loader::run() {
+  try {
+    return run_unguarded();
+  } catch (const YAML::Exception& e) {
+    // yaml-cpp throws for node shapes the readers did not foresee; report it
+    // where it happened rather than crash.
+    MapParse out;
+    out.diags = std::move(diags_);
+    out.diags.error(file_, Span{offset(e.mark), offset(e.mark)}, "cannot read the map: " + e.msg);
+    return out;
+  }
+}
+
+MapParse Loader::run_unguarded() {
   MapParse out;
   YAML::Node root;
   try {

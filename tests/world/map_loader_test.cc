@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "compiler/world/pgm.h"
@@ -167,6 +168,49 @@ TEST(BadMaps, MessageForTwoVertexRegion) {
             "least 3\n"
             "      polygon: [[1, 1], [2, 2]]\n"
             "               ^~~~~~~~~~~~~~~~\n");
+}
+
+}  // namespace
+}  // namespace vrpc::world
+
+namespace vrpc::world {
+namespace {
+
+// Random edits of the shipped maps never crash the loader, and a map comes
+// back exactly when there is no error.
+TEST(BadMaps, RandomEditsNeverCrash) {
+  std::mt19937_64 rng(31337);
+  const std::string alphabet = "[]{}:,-# \n\"'0123456789.abAx";
+  int loaded = 0, rejected = 0;
+  for (const char* name : {"hospital", "hospital_large", "lab"}) {
+    std::string text = slurp(source_path(std::string("maps/") + name + ".yaml"));
+    for (int round = 0; round < 150; ++round) {
+      std::string t = text;
+      int edits = 1 + static_cast<int>(rng() % 3);
+      for (int e = 0; e < edits; ++e) {
+        std::size_t at = rng() % t.size();
+        switch (rng() % 3) {
+          case 0:
+            t.erase(at, 1 + rng() % 3);
+            break;
+          case 1:
+            t.insert(at, 1, alphabet[rng() % alphabet.size()]);
+            break;
+          default:
+            t[at] = alphabet[rng() % alphabet.size()];
+            break;
+        }
+      }
+      MapLoadOptions opts;
+      opts.base_dir = source_path("maps");
+      MapParse r = load_map(std::make_shared<SourceFile>(name, t), opts);
+      ASSERT_EQ(r.map.has_value(), !r.diags.has_errors());
+      (void)render_to_string(r.diags);  // every span renders
+      (r.map ? loaded : rejected)++;
+    }
+  }
+  EXPECT_GT(rejected, 50);
+  EXPECT_GT(loaded, 50);
 }
 
 }  // namespace
