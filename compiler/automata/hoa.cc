@@ -359,7 +359,7 @@ class Parser {
         std::string a = take().text;
         aliases_[a] = parse_label();
       } else if (h.text == "Acceptance") {
-        parse_acceptance(h);
+        parse_acceptance();
       } else if (h.text == "State" || h.text == "HOA") {
         fail(h, "header '" + h.text + ":' before '--BODY--'");
       } else {
@@ -371,7 +371,7 @@ class Parser {
     if (!have_acceptance_) fail(toks_[pos_ - 1], "missing 'Acceptance:' header");
   }
 
-  void parse_acceptance(const Token& h) {
+  void parse_acceptance() {
     have_acceptance_ = true;
     std::uint64_t n = expect_int("the number of acceptance sets after 'Acceptance:'");
     std::size_t b = pos_;
@@ -403,7 +403,6 @@ class Parser {
     diags_.error(file_, sp,
                  "unsupported acceptance condition 'Acceptance: " + std::to_string(n) + " " + text +
                      "'" + what + "; " + kSupported);
-    (void)h;
     throw Stop{};
   }
 
