@@ -25,6 +25,7 @@ class CollisionChecker {
   /// Builds the solids of `map`.
   explicit CollisionChecker(const Map& map);
   ~CollisionChecker();
+  /// Movable, not copyable (FCL objects are owned).
   CollisionChecker(CollisionChecker&&) noexcept;
   CollisionChecker& operator=(CollisionChecker&&) noexcept;
 

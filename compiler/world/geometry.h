@@ -12,6 +12,7 @@ namespace vrpc::world {
 struct Point {
   double x = 0;  ///< metres
   double y = 0;  ///< metres
+  /// Vector sum, difference, scaling and exact equality.
   friend Point operator+(Point a, Point b) { return {a.x + b.x, a.y + b.y}; }
   friend Point operator-(Point a, Point b) { return {a.x - b.x, a.y - b.y}; }
   friend Point operator*(double s, Point a) { return {s * a.x, s * a.y}; }
@@ -44,6 +45,7 @@ struct Pose2 {
   double x = 0;    ///< metres
   double y = 0;    ///< metres
   double yaw = 0;  ///< radians
+  /// The position part.
   Point position() const { return {x, y}; }
 };
 
@@ -51,10 +53,13 @@ struct Pose2 {
 struct Box2 {
   Point min;  ///< lower-left corner
   Point max;  ///< upper-right corner
+  /// Whether p lies in the closed box.
   bool contains(Point p) const {
     return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y;
   }
+  /// Extent along x.
   double width() const { return max.x - min.x; }
+  /// Extent along y.
   double height() const { return max.y - min.y; }
 };
 

@@ -46,6 +46,7 @@ class Labeling {
   /// (the message lists the known names), or a bad binding.
   Labeling(const World& world, std::vector<ltl::Formula> props);
 
+  /// The propositions, in bit order.
   const std::vector<ltl::Formula>& props() const { return props_; }
   /// The bit index of `p` in labels, or nullopt if p is not one of props().
   std::optional<std::size_t> index_of(ltl::Formula p) const;

@@ -49,6 +49,7 @@ struct OccupancyGrid {
   std::vector<std::uint8_t> cells;
   Span span;  ///< the `occupancy:` entry
 
+  /// The cell at column col, row row (row 0 at the bottom).
   Cell at(int col, int row) const { return static_cast<Cell>(cells[row * width + col]); }
   /// Whether the cell blocks the robot.
   bool blocked(int col, int row) const {
@@ -145,7 +146,9 @@ struct MapNames {
 
   /// Collects the names of `map`.
   static MapNames of(const Map& map);
+  /// Whether `name` is a region of the map.
   bool is_region(const std::string& name) const;
+  /// Whether `name` is an object class of the map (with or without prior instances).
   bool is_class(const std::string& name) const;
   /// Prior instances of a class (0 when unknown or declared only).
   std::size_t instance_count(const std::string& name) const;

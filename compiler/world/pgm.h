@@ -15,6 +15,7 @@ struct GrayImage {
   int height = 0;                     ///< rows
   int max_value = 255;                ///< the file's maxval (1..65535)
   std::vector<std::uint16_t> pixels;  ///< width * height values, row-major from the top
+  /// The pixel at column col of row row (row 0 at the top).
   std::uint16_t at(int col, int row) const { return pixels[row * width + col]; }
 };
 

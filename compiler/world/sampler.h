@@ -29,6 +29,7 @@ class FreeSpaceSampler {
   /// planners that check validity themselves).
   Point uniform();
 
+  /// The generator (to share its stream with other draws).
   std::mt19937_64& rng() { return rng_; }
 
  private:

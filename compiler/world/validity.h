@@ -34,8 +34,11 @@ class ValidityChecker {
     return world_->collision().clearance(p) - world_->footprint_radius();
   }
 
+  /// Number of is_valid calls so far.
   std::size_t state_checks() const { return state_checks_; }
+  /// Number of is_motion_valid calls so far.
   std::size_t motion_checks() const { return motion_checks_; }
+  /// The world checked against.
   const World& world() const { return *world_; }
 
  private:

@@ -19,9 +19,11 @@ class World {
   /// Builds the collision model and the lookup tables of `map`.
   explicit World(Map map);
 
+  /// The map, as loaded.
   const Map& map() const { return map_; }
   /// Region and object-class names, for name resolution in the spec layer.
   const MapNames& names() const { return names_; }
+  /// The collision model of the map's solids.
   const CollisionChecker& collision() const { return collision_; }
   /// The robot's footprint radius, metres.
   double footprint_radius() const { return map_.robot.footprint_radius; }

@@ -87,7 +87,9 @@ class YamlReader {
   /// vertex count, a repeated vertex, or the two edges that meet.
   std::optional<Polygon> polygon(const YAML::Node& n, const std::string& what);
 
+  /// The file being read.
   const std::shared_ptr<const SourceFile>& file() const { return file_; }
+  /// Everything reported so far.
   Diagnostics& diags() { return diags_; }
 
  protected:
