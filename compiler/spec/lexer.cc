@@ -112,6 +112,8 @@ class Lexer {
 
   LexResult run() {
     out_.content_lines.assign(src_->line_count() + 2, false);
+    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0)
+      pos_ = line_start_ = 3;  // a UTF-8 byte order mark
     while (pos_ < text_.size()) step();
     Token eof;
     eof.kind = Tok::kEof;
@@ -143,7 +145,7 @@ class Lexer {
     if (is_word_start(c)) return word();
     if (c >= '0' && c <= '9') return number();
     for (const Spelling& s : kAsciiOps) {
-      if (std::string_view(text_).substr(pos_, s.text.size()) == s.text) {
+      if (s.text[0] == c && std::string_view(text_).substr(pos_, s.text.size()) == s.text) {
         emit(s.kind, pos_, pos_ + s.text.size());
         pos_ += s.text.size();
         return;
