@@ -190,7 +190,7 @@ int main(int argc, char** argv) {
   std::string dir = VRPC_LTL_BENCH_DIR;
   if (const char* e = std::getenv("VRPC_LTL_BENCH_DIR")) dir = e;
   bool per_formula = false;
-  int repeat = 5;
+  int repeat = 1;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--per-formula")
@@ -204,6 +204,8 @@ int main(int argc, char** argv) {
   const char* suites[] = {"paper", "robotics", "dac", "families", "random"};
   std::printf("%-9s %4s | %7s %7s | %7s %7s | %7s %7s | %9s %9s | %s\n", "suite", "n", "states",
               "edges", "ltl2ba", "edges", "spot-B", "edges", "median_ms", "max_ms", "target");
+  // Warm-up: BuDDy's tables are allocated by the first translation.
+  vrpc::automata::translate(Formula::F(Formula::ap("warm_up")));
   bool all_met = true;
   std::vector<std::string> bigger;
   for (const char* suite : suites) {

@@ -20,28 +20,57 @@ using ltl::Op;
 
 using Cube = std::vector<std::pair<int, bool>>;  // (var, positive)
 
-/// Minato–Morreale irredundant sum of products of the interval [lo, hi].
-bdd isop(const bdd& lo, const bdd& hi, std::vector<Cube>& cover) {
-  if (lo == bddfalse) return bddfalse;
-  if (hi == bddtrue) {
-    cover.emplace_back();
-    return bddtrue;
+/// Minato–Morreale irredundant sum of products of the interval [lo, hi]
+/// (lo <= f <= hi), memoized on (lo, hi) since sub-BDDs are shared.
+class Isop {
+ public:
+  /// Appends to `cover` cubes whose disjunction lies in [lo, hi].
+  bdd run(const bdd& lo, const bdd& hi, std::vector<Cube>& cover) {
+    if (lo == bddfalse) return bddfalse;
+    if (hi == bddtrue) {
+      cover.emplace_back();
+      return bddtrue;
+    }
+    auto key = std::make_pair(lo.id(), hi.id());
+    if (auto it = memo_.find(key); it != memo_.end()) {
+      cover.insert(cover.end(), it->second.cubes.begin(), it->second.cubes.end());
+      return it->second.result;
+    }
+    int vl = lo == bddtrue ? INT32_MAX : bdd_var2level(bdd_var(lo));
+    int vh = hi == bddfalse ? INT32_MAX : bdd_var2level(bdd_var(hi));
+    int level = std::min(vl, vh);
+    int var = bdd_level2var(level);
+    bdd l0 = vl == level ? bdd_low(lo) : lo, l1 = vl == level ? bdd_high(lo) : lo;
+    bdd h0 = vh == level ? bdd_low(hi) : hi, h1 = vh == level ? bdd_high(hi) : hi;
+    std::vector<Cube> c0, c1, cs;
+    bdd r0 = run(l0 & !h1, h0, c0);
+    bdd r1 = run(l1 & !h0, h1, c1);
+    bdd rs = run((l0 & !r0) | (l1 & !r1), h0 & h1, cs);
+    Entry e;
+    for (Cube& c : c0) c.emplace_back(var, false), e.cubes.push_back(std::move(c));
+    for (Cube& c : c1) c.emplace_back(var, true), e.cubes.push_back(std::move(c));
+    for (Cube& c : cs) e.cubes.push_back(std::move(c));
+    e.result = (bdd_nithvar(var) & r0) | (bdd_ithvar(var) & r1) | rs;
+    e.lo = lo;
+    e.hi = hi;
+    cover.insert(cover.end(), e.cubes.begin(), e.cubes.end());
+    bdd result = e.result;
+    memo_.emplace(key, std::move(e));
+    return result;
   }
-  int vl = lo == bddtrue ? INT32_MAX : bdd_var2level(bdd_var(lo));
-  int vh = hi == bddfalse ? INT32_MAX : bdd_var2level(bdd_var(hi));
-  int var = bdd_level2var(std::min(vl, vh));
-  bdd x = bdd_ithvar(var), nx = bdd_nithvar(var);
-  bdd l0 = bdd_restrict(lo, nx), l1 = bdd_restrict(lo, x);
-  bdd h0 = bdd_restrict(hi, nx), h1 = bdd_restrict(hi, x);
-  std::vector<Cube> c0, c1, cs;
-  bdd r0 = isop(l0 & !h1, h0, c0);
-  bdd r1 = isop(l1 & !h0, h1, c1);
-  bdd rs = isop((l0 & !r0) | (l1 & !r1), h0 & h1, cs);
-  for (Cube& c : c0) c.emplace_back(var, false), cover.push_back(std::move(c));
-  for (Cube& c : c1) c.emplace_back(var, true), cover.push_back(std::move(c));
-  for (Cube& c : cs) cover.push_back(std::move(c));
-  return (nx & r0) | (x & r1) | rs;
-}
+
+ private:
+  struct PairHash {
+    std::size_t operator()(const std::pair<int, int>& p) const noexcept {
+      return (static_cast<std::size_t>(p.first) << 32) ^ static_cast<std::size_t>(p.second);
+    }
+  };
+  struct Entry {
+    bdd lo, hi, result;  // lo and hi keep the key's nodes alive
+    std::vector<Cube> cubes;
+  };
+  std::unordered_map<std::pair<int, int>, Entry, PairHash> memo_;
+};
 
 class Translator {
  public:
@@ -69,7 +98,7 @@ class Translator {
       Formula sf = state_formula_[s];
       bdd expansion = tr(sf);
       std::vector<Cube> cubes;
-      isop(expansion, expansion, cubes);
+      isop_.run(expansion, expansion, cubes);
       for (const Cube& c : cubes) {
         bdd guard = bddtrue;
         std::vector<Formula> next;
@@ -223,6 +252,7 @@ class Translator {
   std::unordered_map<Formula, int> next_, promise_;
   std::vector<Formula> promises_;
   std::unordered_map<Formula, bdd> tr_;
+  Isop isop_;
   std::unordered_map<Formula, StateId> state_id_;
   std::unordered_map<int, StateId> state_of_tr_;  // expansion BDD id -> state
   std::vector<Formula> state_formula_;

@@ -55,10 +55,15 @@ Tgba direct_simulation(const Tgba& a) {
       ncls[s] = it->second;
     }
     const std::size_t nc = class_sig.size();
+    // The relation only shrinks from one round to the next (greatest
+    // fixpoint), so only pairs related in the previous round are tested.
+    std::vector<std::size_t> old_class(nc);
+    for (StateId s = 0; s < n; ++s) old_class[ncls[s]] = cls[s];
     std::vector<std::vector<bool>> nsim(nc, std::vector<bool>(nc, false));
     for (std::size_t i = 0; i < nc; ++i)
       for (std::size_t j = 0; j < nc; ++j)
-        nsim[i][j] = i == j || bdd_imp(class_sig[i], class_sig[j]) == bddtrue;
+        nsim[i][j] = i == j || (sim[old_class[i]][old_class[j]] &&
+                                bdd_imp(class_sig[i], class_sig[j]) == bddtrue);
     // The class numbering follows the state order, so an unchanged
     // partition gives identical vectors.
     bool stable = nc == num_classes && ncls == cls && nsim == sim;

@@ -52,7 +52,7 @@ Nba reduce_ba(const Nba& b) {
     restore_state_based(t);
     t = remerge(t);
     t = direct_simulation(t);
-    if (t.num_states() == before && round > 0) break;
+    if (t.num_states() == before) break;
   }
   t = scc_filter(t);
   restore_state_based(t);
@@ -85,15 +85,18 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba) 
   Tgba t = ltl_to_tgba(g, opts.simplify);
   if (opts.reduce) {
     t = scc_filter(t);
-    t = direct_simulation(t);
-    t = scc_filter(t);
+    if (t.num_states() > 1) t = scc_filter(direct_simulation(t));
   } else {
     t = scc_filter(t);  // degeneralize needs marks confined to accepting SCCs
   }
   Nba b = degeneralize(t);
   if (opts.reduce) {
     b = reduce_ba(b);
-    if (try_wdba && b.num_states() > 1) try_minimize_obligation(f, g, b, opts);
+    // Large automata here are products of independent obligations (like
+    // F a & F b & ...), already deterministic: the subset construction
+    // would only cost time.
+    if (try_wdba && b.num_states() > 2 && b.num_states() <= 128)
+      try_minimize_obligation(f, g, b, opts);
   }
   b.aps = ltl::atomic_propositions(f);
   return b;
