@@ -24,4 +24,13 @@ inline bool disk_inside(const Box2& box, Point p, double r) {
 /// within the instance's interaction radius).
 void check_map_geometry(const Map& map, Diagnostics& diags);
 
+/// Adds the named warning `unreachable-from-start` for every region and
+/// every object instance that the robot cannot reach from its start pose,
+/// found by a flood fill over collision-free footprint positions on a grid of
+/// `resolution` metres (4-connected). Approximate: a passage narrower than
+/// the grid can resolve may be missed (a false warning), and neighbouring
+/// free cells are taken as connected without a swept check. Precondition:
+/// the start pose is free (check_map_geometry found no error).
+void check_map_connectivity(const Map& map, Diagnostics& diags, double resolution = 0.1);
+
 }  // namespace vrpc::world

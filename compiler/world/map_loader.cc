@@ -128,7 +128,10 @@ MapParse Loader::run_unguarded() {
       if (const Field* f = require(*top, "start", "the map")) start(*f);
     }
   }
-  if (!diags_.has_errors() && opts_.geometric_checks) check_map_geometry(map_, diags_);
+  if (!diags_.has_errors() && opts_.geometric_checks) {
+    check_map_geometry(map_, diags_);
+    if (!diags_.has_errors() && opts_.connectivity_checks) check_map_connectivity(map_, diags_);
+  }
   if (!diags_.has_errors()) out.map = std::move(map_);
   out.diags = std::move(diags_);
   return out;

@@ -21,6 +21,10 @@ struct MapLoadOptions {
   /// Whether to run the geometric checks (objects in walls, start pose in
   /// collision, reachability, bounds); they build a CollisionChecker.
   bool geometric_checks = true;
+  /// Whether to warn (`unreachable-from-start`) about regions and objects
+  /// the robot cannot reach from its start (a grid flood fill, tens of
+  /// milliseconds on the shipped maps). Needs geometric_checks.
+  bool connectivity_checks = true;
 };
 
 /// The result of loading: a map when there were no errors, and every
@@ -35,7 +39,8 @@ struct MapParse {
 /// or zero-area polygons, duplicate names and ids, names that are LTL
 /// keywords, objects or the start outside the bounds, objects inside walls,
 /// the start pose in collision, a bad occupancy image. Named warnings:
-/// `region-outside-bounds`, `object-in-obstacle`, `object-unreachable`.
+/// `region-outside-bounds`, `object-in-obstacle`, `object-unreachable`,
+/// `unreachable-from-start`.
 MapParse load_map(std::shared_ptr<const SourceFile> file, const MapLoadOptions& options = {});
 
 /// Reads `path` and loads it; an unreadable file is an error without location.

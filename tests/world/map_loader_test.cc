@@ -203,6 +203,7 @@ TEST(BadMaps, RandomEditsNeverCrash) {
       }
       MapLoadOptions opts;
       opts.base_dir = source_path("maps");
+      opts.connectivity_checks = false;  // keeps 450 loads fast
       MapParse r = load_map(std::make_shared<SourceFile>(name, t), opts);
       ASSERT_EQ(r.map.has_value(), !r.diags.has_errors());
       (void)render_to_string(r.diags);  // every span renders
