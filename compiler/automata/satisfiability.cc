@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "compiler/automata/bdd_dict.h"
 #include "compiler/automata/translate.h"
 
 namespace vrpc::automata {
@@ -60,6 +61,7 @@ SatReport analyze_satisfiability(const std::vector<ltl::Formula>& conjuncts,
   if (conjuncts.empty()) throw std::invalid_argument("analyze_satisfiability: no conjunct");
   SatReport r;
   r.task = ltl::Formula::And(conjuncts);
+  ensure_bdd_init();  // not part of the translation time
   auto t0 = std::chrono::steady_clock::now();
   r.nba = translate(r.task);
   r.translate_ms =

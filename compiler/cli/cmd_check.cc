@@ -46,8 +46,15 @@ int run_check(const CheckOptions& o, const GlobalOptions& g) {
   out << "vrpc: " << in->display << ": " << (r.example ? "satisfiable" : "unsatisfiable") << '\n';
   out << "  task: " << ltl::to_string(r.task, syn) << '\n';
   out << "  propositions (" << r.nba.aps.size() << "): " << props_of(r.nba, syn) << '\n';
-  out << "  automaton: " << r.nba.num_states() << " states, " << r.nba.num_edges() << " edges, "
-      << acc << " accepting (translated in " << r.translate_ms << " ms)\n";
+  auto count = [](std::size_t n, const char* what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+  };
+  std::ostringstream ms;
+  ms.precision(3);
+  ms << r.translate_ms;
+  out << "  automaton: " << count(r.nba.num_states(), "state") << ", "
+      << count(r.nba.num_edges(), "edge") << ", " << acc << " accepting (translated in "
+      << ms.str() << " ms)\n";
 
   Diagnostics ds;
   auto span_of = [&](std::size_t i) {

@@ -6,6 +6,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "compiler/automata/bdd_dict.h"
 #include "compiler/automata/hoa.h"
 #include "compiler/automata/translate.h"
 #include "compiler/cli/cli.h"
@@ -38,6 +39,7 @@ int run_ltl2nba(const Ltl2NbaOptions& o, const GlobalOptions& g) {
   const std::string display = o.file == "-" ? "<stdin>" : o.file;
   std::ostringstream out;
   if (o.stats) out << "index,states,edges,time_us,formula\n";
+  automata::ensure_bdd_init();  // not part of the first formula's time
   bool errors = false;
   std::size_t index = 0, line_no = 0;
   std::istringstream lines(text);
@@ -51,6 +53,7 @@ int run_ltl2nba(const Ltl2NbaOptions& o, const GlobalOptions& g) {
     if (p.diags.has_errors() || !p.formula) {
       print_diagnostics(p.diags, g);
       errors = true;
+      ++index;  // indices stay those of the file's formula lines
       continue;
     }
     auto t0 = std::chrono::steady_clock::now();

@@ -1,5 +1,6 @@
 // vrpc: the mission compiler, verifier and runtime, one command with
 // subcommands. Exit codes: 0 success, 1 a negative answer, 2 an error.
+#include <algorithm>
 #include <iostream>
 
 #include "compiler/cli/cli.h"
@@ -36,6 +37,20 @@ int main(int argc, char** argv) {
   for (const Sub& s : subs) {
     CLI::App* sub = app.add_subcommand(s.name, s.help);
     actions.emplace_back(sub, s.reg(*sub, global));
+  }
+  // An unknown first word gets the list of subcommands (CLI11 would only say
+  // that one is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::vector<std::string> names;
+    for (const Sub& s : subs) names.push_back(s.name);
+    if (std::find(names.begin(), names.end(), argv[1]) == names.end()) {
+      std::string hint = vrpc::closest_match(argv[1], names), list;
+      for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+      std::cerr << "vrpc: error: unknown subcommand '" << argv[1] << "'"
+                << (hint.empty() ? "" : "; did you mean '" + hint + "'?")
+                << "\nsubcommands are: " << list << " (see 'vrpc --help')\n";
+      return kError;
+    }
   }
   try {
     app.parse(argc, argv);
