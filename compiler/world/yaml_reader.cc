@@ -178,6 +178,7 @@ std::optional<std::string> YamlReader::string(const YAML::Node& n, const std::st
 
 bool YamlReader::sequence(const YAML::Node& n, const std::string& what) {
   if (n.IsSequence()) return true;
+  if (n.IsNull()) return false;  // `key:` with nothing after it: an empty list
   error(n, what + " must be a list");
   return false;
 }

@@ -75,7 +75,8 @@ class YamlReader {
   std::optional<bool> boolean(const YAML::Node& n, const std::string& what);
   /// A non-empty scalar.
   std::optional<std::string> string(const YAML::Node& n, const std::string& what);
-  /// Whether n is a list (an error otherwise).
+  /// Whether n is a list; false without an error for a
+  /// null value (`objects:` with nothing after it), an error otherwise.
   bool sequence(const YAML::Node& n, const std::string& what);
   /// A list of exactly `count` numbers; `shape` describes it in the error.
   std::optional<std::vector<double>> numbers(const YAML::Node& n, const std::string& what,

@@ -151,6 +151,22 @@ TEST(BadMaps, MatchGoldenDiagnostics) {
   }
 }
 
+TEST(MapLoader, NormalisesPolygonsAndAcceptsEmptySections) {
+  std::string text =
+      "format: vrpc-map\nversion: 1\nbounds: {min: [0, 0], max: [10, 10]}\n"
+      "regions:\n  - name: A\n    polygon: [[0, 0], [0, 4], [4, 4], [4, 0], [0, 0]]\n"
+      "objects:\nterrain: []\nstart: {x: 5, y: 5}\n";
+  MapParse r = load_map(std::make_shared<SourceFile>("<t>", text));
+  ASSERT_TRUE(r.map) << render_to_string(r.diags);
+  EXPECT_TRUE(r.diags.empty()) << render_to_string(r.diags);
+  const Polygon& a = r.map->regions[0].polygon;
+  EXPECT_EQ(a.size(), 4u);       // the repeated closing vertex is dropped
+  EXPECT_GT(signed_area(a), 0);  // clockwise input stored counterclockwise
+  EXPECT_DOUBLE_EQ(signed_area(a), 16.0);
+  EXPECT_TRUE(r.map->objects.empty());
+  EXPECT_EQ(r.map->robot.footprint_radius, 0.35);  // the default
+}
+
 TEST(BadMaps, UnreadableFileIsAnErrorWithoutLocation) {
   MapParse r = load_map_file("/nonexistent/x.yaml");
   ASSERT_EQ(r.diags.list().size(), 1u);
