@@ -35,7 +35,7 @@ Nba small() {
   n.add_state(true);
   bdd x = bdd_of_ap(a), y = bdd_of_ap(b);
   n.add_edge(0, 0, x & !y);
-  n.add_edge(0, 1, y | (!x & !y));
+  n.add_edge(0, 1, y | !(x | y));
   n.add_edge(1, 1, bddtrue);
   n.names = {"a U b", "t"};
   return n;

@@ -249,9 +249,10 @@ TEST(CrossCheck, WitnessesSatisfyTheFormulaAndHoaRoundTrips) {
     for (int k = 0; k < 5; ++k) {
       automata::LassoWord w = random_word(rng, fo.aps, kWords);
       bool s = holds(f, w);
-      if (!run)
+      if (!run) {
         EXPECT_FALSE(s) << ltl::to_string(f) << " translated to an empty automaton, but "
                         << automata::to_string(w) << " satisfies it";
+      }
       EXPECT_EQ(accepts(*back.nba, w), s) << "HOA round trip of " << ltl::to_string(f);
     }
   }

@@ -26,10 +26,8 @@ TEST(EmptinessCross, WitnessesAreAcceptedAndEmptyMeansNoWord) {
           << automata::to_text(n) << "witness " << automata::to_string(run->word);
       // Shape: the prefix starts at the initial state, the cycle is closed
       // and starts at an accepting state.
-      if (!run->prefix.empty())
-        EXPECT_EQ(run->prefix.front(), n.initial);
-      else
-        EXPECT_EQ(run->cycle.front(), n.initial);
+      automata::StateId first = run->prefix.empty() ? run->cycle.front() : run->prefix.front();
+      EXPECT_EQ(first, n.initial);
       ASSERT_GE(run->cycle.size(), 2U);
       EXPECT_EQ(run->cycle.front(), run->cycle.back());
       EXPECT_TRUE(n.accepting[run->cycle.front()]);
@@ -56,7 +54,9 @@ TEST(EmptinessCross, NonEmptyWhenARandomWordIsAccepted) {
     automata::Nba n = testing::random_nba(rng, aps, 5, 40, 25);
     bool some = false;
     for (int k = 0; k < 20 && !some; ++k) some = accepts(n, random_word(rng, aps));
-    if (some) EXPECT_FALSE(automata::is_empty(n)) << automata::to_text(n);
+    if (some) {
+      EXPECT_FALSE(automata::is_empty(n)) << automata::to_text(n);
+    }
   }
 }
 
