@@ -1,0 +1,98 @@
+// Tests of the LTL simplifier: negation normal form, syntactic implication
+// and the rewrite rules (each checked on its canonical example). Semantic
+// soundness on random formulas is checked against the lasso-word semantics
+// in tests/automata/translate_test.cc.
+#include "compiler/ltl/simplify.h"
+
+#include <gtest/gtest.h>
+
+#include "compiler/ltl/print.h"
+
+namespace vrpc::ltl {
+namespace {
+
+using F = Formula;
+F a() {
+  return F::ap("a");
+}
+F b() {
+  return F::ap("b");
+}
+F c() {
+  return F::ap("c");
+}
+
+std::string s(F f) {
+  return to_string(simplify(f));
+}
+
+TEST(Nnf, PushesNegations) {
+  EXPECT_EQ(nnf(F::Not(F::U(a(), b()))), F::R(F::Not(a()), F::Not(b())));
+  EXPECT_EQ(nnf(F::Not(F::W(a(), b()))), F::M(F::Not(a()), F::Not(b())));
+  EXPECT_EQ(nnf(F::Not(F::X(F::F(a())))), F::X(F::G(F::Not(a()))));
+  EXPECT_EQ(nnf(F::Implies(a(), b())), F::Or(F::Not(a()), b()));
+  EXPECT_TRUE(nnf(F::Equiv(F::F(a()), b())).is_nnf());
+  EXPECT_TRUE(nnf(F::Not(F::Xor(F::G(a()), F::U(b(), c())))).is_nnf());
+  EXPECT_EQ(negate_nnf(F::G(a())), F::F(F::Not(a())));
+}
+
+TEST(SyntacticImplies, Examples) {
+  EXPECT_TRUE(syntactic_implies(b(), F::U(a(), b())));
+  EXPECT_TRUE(syntactic_implies(F::G(a()), F::F(a())));
+  EXPECT_TRUE(syntactic_implies(F::G(a()), F::W(a(), b())));
+  EXPECT_TRUE(syntactic_implies(F::And(a(), b()), F::R(a(), b())));
+  EXPECT_TRUE(syntactic_implies(F::F(F::And(a(), F::F(b()))), F::F(b())));
+  EXPECT_TRUE(syntactic_implies(F::U(a(), b()), F::F(b())));
+  EXPECT_FALSE(syntactic_implies(F::F(a()), F::G(a())));
+  EXPECT_FALSE(syntactic_implies(a(), b()));
+  EXPECT_FALSE(syntactic_implies(F::U(a(), b()), b()));
+}
+
+TEST(Simplify, EventualityAndUniversality) {
+  EXPECT_EQ(s(F::U(a(), F::F(b()))), "Fb");    // a U e = e
+  EXPECT_EQ(s(F::R(a(), F::G(b()))), "Gb");    // a R u = u
+  EXPECT_EQ(s(F::F(F::G(F::F(a())))), "GFa");  // F G F a = G F a
+  EXPECT_EQ(s(F::G(F::F(F::G(a())))), "FGa");  // G F G a = F G a
+  EXPECT_EQ(s(F::X(F::G(F::F(a())))), "GFa");  // X s = s
+  EXPECT_EQ(s(F::F(F::U(a(), b()))), "Fb");    // F(a U b) = F b
+  EXPECT_EQ(s(F::G(F::R(a(), b()))), "Gb");    // G(a R b) = G b
+}
+
+TEST(Simplify, Merging) {
+  // Children of & and | are ordered by creation id, so compare formulas.
+  EXPECT_EQ(simplify(F::Or(F::F(a()), F::F(b()))), F::F(F::Or(a(), b())));
+  EXPECT_EQ(simplify(F::And(F::G(a()), F::G(b()))), F::G(F::And(a(), b())));
+  EXPECT_EQ(simplify(F::And(F::X(a()), F::X(b()))), F::X(F::And(a(), b())));
+  EXPECT_EQ(simplify(F::Or(F::G(F::F(a())), F::G(F::F(b())))), F::G(F::F(F::Or(a(), b()))));
+  EXPECT_EQ(s(F::Or(F::U(a(), b()), F::G(a()))), "a W b");
+  EXPECT_EQ(s(F::And(F::R(a(), b()), F::F(a()))), "a M b");
+}
+
+TEST(Simplify, ImplicationPruning) {
+  EXPECT_EQ(s(F::Or(F::U(a(), b()), b())), "a U b");
+  EXPECT_EQ(s(F::U(a(), F::U(a(), b()))), "a U b");
+  EXPECT_EQ(s(F::And(F::G(a()), F::F(a()))), "Ga");
+  EXPECT_EQ(s(F::And(F::G(a()), F::F(F::Not(a())))), "0");
+  EXPECT_EQ(s(F::Or(F::F(a()), F::G(F::Not(a())))), "1");
+}
+
+TEST(Simplify, RecurrenceSplitting) {
+  // G F(a & X F(b & X F c)) = G F a & G F b & G F c.
+  F inner = F::X(F::F(F::And(b(), F::X(F::F(c())))));
+  F f = F::G(F::F(F::And(a(), inner)));
+  F g = simplify(f);
+  EXPECT_EQ(g.kind(), Op::kAnd);
+  EXPECT_EQ(g.size(), 3u);
+  // G(a & X F b) = G a & G F b.
+  EXPECT_EQ(s(F::G(F::And(a(), F::X(F::F(b()))))), to_string(F::And(F::G(a()), F::G(F::F(b())))));
+}
+
+TEST(Simplify, ResultIsNnfAndIdempotent) {
+  F f = F::Equiv(F::U(a(), F::G(b())), F::Not(F::X(F::Implies(c(), F::F(a())))));
+  F g = simplify(f);
+  EXPECT_TRUE(g.is_nnf());
+  EXPECT_EQ(simplify(g), g);
+}
+
+}  // namespace
+}  // namespace vrpc::ltl
