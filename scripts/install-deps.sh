@@ -8,7 +8,7 @@ PACKAGES=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config clang libclang-rt-14-dev
   # front end and automata
-  libbdd-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev tao-pegtl-dev graphviz
+  libbdd-dev libssl-dev nlohmann-json3-dev libcli11-dev libyaml-cpp-dev tao-pegtl-dev graphviz
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # planner / world / runtime / locomotion / vision (ARCHITECTURE.md)

@@ -1,1 +1,2 @@
-vrpc_module(vrpc_common)
+find_package(OpenSSL REQUIRED)
+vrpc_module(vrpc_common OpenSSL::Crypto)

@@ -69,10 +69,19 @@ class Workspace {
   virtual std::optional<Point2> sample_where(std::size_t prop, std::mt19937_64& rng) const = 0;
 };
 
+/// A letter of a path's word and where it is first read.
+struct WordLetter {
+  automata::Letter label = 0;  ///< the letter
+  Point2 at;                   ///< where its piece begins (b itself for the final letter)
+};
+
 /// The letters read when moving along a→b after L(a) has been read: the
 /// labels of the segment's pieces in order (the first piece skipped when it
 /// equals L(a), the last when it equals L(b)), then L(b). This is the one
 /// definition of a path's word; the verifier recomputes it independently.
+std::vector<WordLetter> segment_word(const Workspace& ws, Point2 a, Point2 b);
+
+/// segment_word without the positions.
 std::vector<automata::Letter> segment_letters(const Workspace& ws, Point2 a, Point2 b);
 
 }  // namespace vrpc::planner
