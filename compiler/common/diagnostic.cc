@@ -81,7 +81,8 @@ void render(std::ostream& out, const Diagnostic& d, const RenderOptions& opts) {
     LineCol le = d.file->line_col(d.span.end);
     std::uint32_t width = 1;
     if (le.line == lc.line && le.col > lc.col) width = le.col - lc.col;
-    else if (le.line > lc.line) width = std::max<std::uint32_t>(1, utf8_length(line) + 1 - lc.col);
+    else if (le.line > lc.line && utf8_length(line) + 1 > lc.col)
+      width = utf8_length(line) + 1 - lc.col;  // (the shown line drops trailing '\r's)
     out << "  " << pad << (opts.color ? "\033[1;32m" : "") << '^' << std::string(width - 1, '~')
         << reset << '\n';
   }
