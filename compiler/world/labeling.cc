@@ -36,11 +36,7 @@ Labeling::Labeling(const World& world, std::vector<ltl::Formula> props)
     } else if (names.is_class(p.name)) {
       r.objects = world.instances(p.name);
     } else {
-      // "no region named 'x'; regions are ..." + "; classes are ...".
-      std::string msg = names.unknown_region_message(p.name);
-      std::string cls = names.unknown_class_message(p.name);
-      msg.replace(0, std::string("no region").size(), "no region or object class");
-      msg += "; " + cls.substr(cls.find("; ") + 2);
+      std::string msg = names.unknown_name_message(p.name);
       throw std::invalid_argument(msg);
     }
     resolved_.push_back(std::move(r));

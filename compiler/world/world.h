@@ -9,6 +9,7 @@
 #include "compiler/ltl/formula.h"
 #include "compiler/world/collision.h"
 #include "compiler/world/map.h"
+#include "compiler/world/names.h"
 
 namespace vrpc::world {
 

@@ -10,6 +10,7 @@
 #include <random>
 #include <sstream>
 
+#include "compiler/world/names.h"
 #include "compiler/world/pgm.h"
 
 namespace vrpc::world {
@@ -69,6 +70,27 @@ TEST(ShippedMap, HospitalContents) {
   EXPECT_EQ(b->object_class, "can");
   EXPECT_FALSE(b->movable);
   EXPECT_TRUE(r.map->find_object("nurse_1")->movable);
+}
+
+TEST(MapNames, ChecksMissionPropositions) {
+  using ltl::Formula;
+  MapParse r = load_map_file(source_path("maps/hospital.yaml"));
+  ASSERT_TRUE(r.map);
+  MapNames n = MapNames::of(*r.map);
+  auto check = [&](Formula f) { return n.check_proposition(f.prop()); };
+  EXPECT_EQ(check(Formula::ap("A")), "");
+  EXPECT_EQ(check(Formula::ap("can")), "");
+  EXPECT_EQ(check(Formula::object("doctor", Formula::Or(Formula::ap("B"), Formula::ap("C")))), "");
+  EXPECT_EQ(check(Formula::ap("room_d")),
+            "no region or object class named 'room_d'; regions are A, B, C, D; classes are nurse "
+            "(1), doctor (1), can (1)");
+  EXPECT_EQ(check(Formula::ap("nurce")),
+            "no region or object class named 'nurce'; regions are A, B, C, D; classes are nurse "
+            "(1), doctor (1), can (1); did you mean 'nurse'?");
+  EXPECT_EQ(check(Formula::object("doctor", Formula::ap("room_b"))),
+            "in binding 'room_b': no region named 'room_b'; regions are A, B, C, D");
+  EXPECT_EQ(check(Formula::object("patient", Formula::ap("B"))),
+            "no object class named 'patient'; classes are nurse (1), doctor (1), can (1)");
 }
 
 TEST(ShippedMap, HospitalLargeStairs) {
