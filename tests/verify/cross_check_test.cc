@@ -65,6 +65,7 @@ struct Disagreement {
   Formula f;
   automata::LassoWord w;
   bool semantics, automaton;
+  automata::TranslateOptions opts;
   std::string describe() const {
     return "formula " + ltl::to_string(f) + "\n  word " + automata::to_string(w) +
            "\n  holds (LTL semantics) = " + (semantics ? "true" : "false") +
@@ -99,7 +100,7 @@ std::vector<Disagreement> cross_check(std::uint64_t seed, int formulas, int word
       bool s = holds(f, w), a = accepts(n, w);
       ++st.pairs;
       st.accepted += s;
-      if (s != a) bad.push_back({f, w, s, a});
+      if (s != a) bad.push_back({f, w, s, a, opts});
     }
   }
   std::stable_sort(bad.begin(), bad.end(), [](const Disagreement& x, const Disagreement& y) {
@@ -108,9 +109,55 @@ std::vector<Disagreement> cross_check(std::uint64_t seed, int formulas, int word
   return bad;
 }
 
+/// A smaller disagreement, for the report: alternately the smallest
+/// subformula that still disagrees on the word, and the word with a letter
+/// dropped, while that keeps a disagreement. `tr` is the translation under test (default: translate
+/// with d.opts).
+Disagreement shrink(Disagreement d, std::function<automata::Nba(Formula)> tr = nullptr) {
+  if (!tr) tr = [&](Formula f) { return automata::translate(f, d.opts); };
+  auto disagrees = [&](Formula f, const automata::LassoWord& w) {
+    return holds(f, w) != accepts(tr(f), w);
+  };
+  for (bool progress = true; progress;) {
+    progress = false;
+    // The smallest proper subformula that still disagrees on the word.
+    std::vector<Formula> subs, todo = d.f.children();
+    while (!todo.empty()) {
+      Formula g = todo.back();
+      todo.pop_back();
+      if (std::find(subs.begin(), subs.end(), g) != subs.end()) continue;
+      subs.push_back(g);
+      for (Formula c : g.children()) todo.push_back(c);
+    }
+    std::stable_sort(subs.begin(), subs.end(),
+                     [](Formula x, Formula y) { return x.length() < y.length(); });
+    for (Formula g : subs)
+      if (disagrees(g, d.w)) {
+        d.f = g;
+        progress = true;
+        break;
+      }
+    // One letter fewer (the cycle keeps one).
+    for (std::vector<automata::Letter>* part : {&d.w.prefix, &d.w.cycle})
+      for (std::size_t i = 0; i < part->size() && !progress; ++i) {
+        if (part == &d.w.cycle && part->size() == 1) break;
+        automata::LassoWord w = d.w;
+        auto& p = part == &d.w.prefix ? w.prefix : w.cycle;
+        p.erase(p.begin() + static_cast<long>(i));
+        if (disagrees(d.f, w)) d.w = w, progress = true;
+      }
+  }
+  d.semantics = holds(d.f, d.w);
+  d.automaton = accepts(tr(d.f), d.w);
+  return d;
+}
+
 std::string report(const std::vector<Disagreement>& bad) {
   std::string out = std::to_string(bad.size()) + " disagreement(s); the smallest:\n";
-  for (std::size_t i = 0; i < bad.size() && i < 15; ++i) out += bad[i].describe();
+  for (std::size_t i = 0; i < bad.size() && i < 10; ++i) {
+    out += bad[i].describe();
+    if (i < 3) out += "  shrunk to: " + shrink(bad[i]).describe();
+  }
   return out;
 }
 
@@ -163,7 +210,7 @@ TEST(CrossCheck, LargerFormulasAgreeWithSemantics) {
       bool s = holds(f, w), a = accepts(n, w);
       ++st.pairs;
       st.accepted += s;
-      if (s != a) bad.push_back({f, w, s, a});
+      if (s != a) bad.push_back({f, w, s, a, {}});
     }
   }
   EXPECT_TRUE(bad.empty()) << report(bad);
@@ -203,25 +250,36 @@ TEST(CrossCheck, EarlierDisagreements) {
 // The check has teeth: translating `f` with every U made weak (W) must be
 // caught on some pairs.
 TEST(CrossCheck, AWrongTranslationIsCaught) {
+  std::function<Formula(Formula)> weaken = [&](Formula g) -> Formula {
+    if (g.kind() == ltl::Op::kAp || g.is_constant()) return g;
+    std::vector<Formula> ch;
+    for (Formula x : g.children()) ch.push_back(weaken(x));
+    ltl::Op op = g.kind() == ltl::Op::kU ? ltl::Op::kW : g.kind();
+    return Formula::make(op, ch);
+  };
+  auto wrong_translate = [&](Formula f) { return automata::translate(weaken(f)); };
   std::mt19937_64 rng(5);
-  int caught = 0;
+  std::vector<Disagreement> caught;
   for (int i = 0; i < 300; ++i) {
     ltl::RandomFormulaOptions fo = formula_options(static_cast<std::size_t>(i));
     Formula f = ltl::random_formula(rng, fo);
-    std::function<Formula(Formula)> weaken = [&](Formula g) -> Formula {
-      if (g.kind() == ltl::Op::kAp || g.is_constant()) return g;
-      std::vector<Formula> ch;
-      for (Formula x : g.children()) ch.push_back(weaken(x));
-      ltl::Op op = g.kind() == ltl::Op::kU ? ltl::Op::kW : g.kind();
-      return Formula::make(op, ch);
-    };
-    automata::Nba wrong = automata::translate(weaken(f));
+    automata::Nba wrong = wrong_translate(f);
     for (int k = 0; k < 5; ++k) {
       automata::LassoWord w = random_word(rng, fo.aps, kWords);
-      caught += holds(f, w) != accepts(wrong, w);
+      bool s = holds(f, w), a = accepts(wrong, w);
+      if (s != a) caught.push_back({f, w, s, a, {}});
     }
   }
-  EXPECT_GT(caught, 5);  // 13 with this seed
+  EXPECT_GT(caught.size(), 5U);  // 13 with this seed
+  // The shrinker keeps a disagreement and ends at an Until (the only
+  // operator the wrong translation gets wrong).
+  for (const Disagreement& d : caught) {
+    Disagreement s = shrink(d, wrong_translate);
+    EXPECT_NE(s.semantics, s.automaton);
+    EXPECT_LE(s.f.length(), d.f.length());
+    EXPECT_LE(s.w.prefix.size() + s.w.cycle.size(), d.w.prefix.size() + d.w.cycle.size());
+    EXPECT_EQ(s.f.kind(), ltl::Op::kU) << s.describe();
+  }
 }
 
 // Emptiness witnesses of translated automata satisfy the formula; an empty
