@@ -1,6 +1,7 @@
 // parse_mission: the paper's two specs, the Mission fields, recovery.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
 
 #include "compiler/ltl/print.h"
@@ -148,6 +149,31 @@ TEST(Mission, NeverCrashesOnGarbage) {
     (void)render_to_string(r.diags);
     (void)parse_formula(text);
   }
+}
+
+}  // namespace
+}  // namespace vrpc::spec
+
+namespace vrpc::spec {
+namespace {
+
+TEST(Mission, ExamplesParseCleanly) {
+  int n = 0;
+  for (const auto& e :
+       std::filesystem::directory_iterator(std::string(VRPC_SOURCE_DIR) + "/examples")) {
+    if (e.path().extension() != ".mission") continue;
+    ++n;
+    MissionParse r = parse_mission(SourceFile::read(e.path().string()));
+    ASSERT_TRUE(r.mission) << e.path() << "\n" << render_to_string(r.diags);
+    EXPECT_TRUE(r.diags.empty()) << render_to_string(r.diags);
+    // (fetch_then_deliver is in Promela spelling on purpose, so not canonical.)
+    std::string once = format_mission(*r.mission);
+    MissionParse again = parse_mission(std::make_shared<const SourceFile>("x.mission", once));
+    ASSERT_TRUE(again.mission);
+    EXPECT_EQ(format_mission(*again.mission), once);
+    EXPECT_EQ(again.mission->task, r.mission->task);
+  }
+  EXPECT_GE(n, 3);
 }
 
 }  // namespace
