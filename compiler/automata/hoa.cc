@@ -164,7 +164,12 @@ class Lexer {
     } else if (c == '-' && s_.compare(pos_, 9, "--ABORT--") == 0) {
       pos_ += 9, t.kind = Tok::kAbort;
     } else if (ident_start(c)) {
-      while (pos_ < s_.size() && ident_char(s_[pos_])) ++pos_;
+      // A '.' between digits stays in the word, for the version `v1.1`.
+      while (pos_ < s_.size() &&
+             (ident_char(s_[pos_]) || (s_[pos_] == '.' && pos_ + 1 < s_.size() &&
+                                       std::isdigit(static_cast<unsigned char>(s_[pos_ + 1])) &&
+                                       std::isdigit(static_cast<unsigned char>(s_[pos_ - 1])))))
+        ++pos_;
       t.text = s_.substr(b, pos_ - b);
       if (pos_ < s_.size() && s_[pos_] == ':') {
         ++pos_;
@@ -228,6 +233,10 @@ ltl::Formula proposition_named(const std::string& name) {
         return ltl::Formula::object(p->object_class, p->binding);
   return ltl::Formula::ap(name);
 }
+
+/// Largest number of states read (keeps a corrupt `States:` from
+/// allocating gigabytes).
+constexpr std::uint64_t kMaxStates = 1U << 20;
 
 /// Thrown to stop parsing after the first syntax error (reported already).
 struct Stop {};
@@ -315,7 +324,9 @@ class Parser {
   StateId expect_state(const char* what) {
     const Token& t = peek();
     std::uint64_t v = expect_int(what);
-    if (v >= (1U << 30)) fail(t, "state number " + t.text + " is too large");
+    if (v >= kMaxStates)
+      fail(t, "state number " + t.text + " is too large (vrpc reads at most " +
+                  std::to_string(kMaxStates) + " states)");
     if (num_states_ && v >= *num_states_)
       fail(t, "state " + t.text + " is out of range: 'States: " + std::to_string(*num_states_) +
                   "' allows 0 to " + std::to_string(*num_states_ - 1));
@@ -337,13 +348,18 @@ class Parser {
     if (peek().kind != Tok::kHeader || peek().text != "HOA")
       fail(peek(), "expected 'HOA: v1' at the start of the automaton, found " + describe(peek()));
     take();
-    if (peek().kind != Tok::kIdent || peek().text != "v1")
-      fail(peek(), "unsupported HOA version " + describe(peek()) + "; vrpc reads 'HOA: v1'");
+    if (peek().kind != Tok::kIdent || (peek().text != "v1" && peek().text != "v1.1"))
+      fail(peek(), "unsupported HOA version " + describe(peek()) +
+                       "; vrpc reads 'HOA: v1' (and the v1.1 automata that are also v1)");
     take();
     while (peek().kind == Tok::kHeader) {
       const Token h = take();
       if (h.text == "States") {
+        const Token& t = peek();
         num_states_ = expect_int("a number of states after 'States:'");
+        if (*num_states_ > kMaxStates)
+          fail(t, "'States: " + t.text + "' is too many (vrpc reads at most " +
+                      std::to_string(kMaxStates) + " states)");
       } else if (h.text == "Start") {
         starts_.push_back(expect_state("a state number after 'Start:'"));
         reject_conjunction("in 'Start:'");
@@ -418,6 +434,12 @@ class Parser {
     return r;
   }
   bdd parse_not() {
+    struct Depth {
+      int& d;
+      explicit Depth(int& x) : d(++x) {}
+      ~Depth() { --d; }
+    } depth(depth_);
+    if (depth_ > 1000) fail(peek(), "label nested too deeply (more than 1000 levels)");
     if (is_punct("!")) {
       take();
       return !parse_not();
@@ -579,6 +601,7 @@ class Parser {
   std::vector<Token> toks_;
   Diagnostics& diags_;
   std::size_t pos_ = 0;
+  int depth_ = 0;  ///< nesting of labels being parsed
   std::optional<std::uint64_t> num_states_;
   std::uint64_t max_state_ = 0;
   std::vector<StateId> starts_;

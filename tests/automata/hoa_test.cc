@@ -185,6 +185,15 @@ TEST(Hoa, AcceptanceTrueAndFalse) {
   EXPECT_FALSE(p.nba->accepting[0]);
 }
 
+TEST(Hoa, ReadsVersionOnePointOne) {
+  const char* s =
+      "HOA: v1.1\nStates: 1\nStart: 0\nAP: 1 \"a\"\nAcceptance: 1 Inf(0)\n"
+      "properties: !complete\n--BODY--\nState: 0 {0}\n[0] 0\n--END--\n";
+  HoaParse p = parse_hoa(text(s));
+  ASSERT_TRUE(p.nba) << first_error(p);
+  EXPECT_EQ(p.nba->num_states(), 1U);
+}
+
 TEST(Hoa, StateLabelsApplyToEveryEdge) {
   const char* s =
       "HOA: v1\nStates: 2\nStart: 0\nAP: 1 \"a\"\nAcceptance: 1 Inf(0)\n--BODY--\n"
@@ -223,7 +232,9 @@ TEST(Hoa, SyntaxAndRangeErrors) {
   };
   const std::string head = "HOA: v1\nStates: 2\nStart: 0\nAP: 1 \"a\"\nAcceptance: 1 Inf(0)\n";
   const std::vector<Bad> bad = {
-      {"HOA: v2\n", "1:6: unsupported HOA version 'v2'; vrpc reads 'HOA: v1'"},
+      {"HOA: v2\n",
+       "1:6: unsupported HOA version 'v2'; vrpc reads 'HOA: v1' (and the v1.1 automata that are "
+       "also v1)"},
       {"States: 1\n",
        "1:1: expected 'HOA: v1' at the start of the automaton, found header "
        "'States:'"},
@@ -257,6 +268,63 @@ TEST(Hoa, SyntaxAndRangeErrors) {
     EXPECT_FALSE(p.nba) << k.text;
     EXPECT_EQ(first_error(p), k.error) << k.text;
   }
+}
+
+TEST(Hoa, LimitsAgainstCorruptInput) {
+  HoaParse p = parse_hoa(text("HOA: v1\nStates: 999999999\n"));
+  EXPECT_EQ(first_error(p),
+            "2:9: 'States: 999999999' is too many (vrpc reads at most 1048576 states)");
+  p = parse_hoa(text("HOA: v1\nStart: 99999999999\n"));
+  EXPECT_EQ(first_error(p),
+            "2:8: state number 99999999999 is too large (vrpc reads at most 1048576 states)");
+  std::string deep = "HOA: v1\nAP: 1 \"a\"\nAcceptance: 0 t\n--BODY--\nState: 0\n[" +
+                     std::string(5000, '(') + "0" + std::string(5000, ')') + "] 0\n--END--\n";
+  p = parse_hoa(text(deep));
+  EXPECT_NE(first_error(p).find("label nested too deeply"), std::string::npos) << first_error(p);
+}
+
+// Random byte edits of the Spot files never crash the reader: each gives an
+// automaton or at least one error.
+TEST(Hoa, MutatedInputsGiveAnAutomatonOrAnError) {
+  std::mt19937_64 rng(123);
+  const char* files[] = {"spot_gfa_sba.hoa", "spot_aub.hoa", "spot_gf_implies_tgba.hoa",
+                         "multi_start_alias.hoa", "generalized.hoa"};
+  const std::string alphabet = "0123456789 []{}()!&|@\"tf:-\n/*";
+  int ok = 0, errors = 0;
+  for (const char* f : files) {
+    std::string base = data(f)->text();
+    for (int i = 0; i < 400; ++i) {
+      std::string m = base;
+      int edits = 1 + static_cast<int>(rng() % 4);
+      for (int k = 0; k < edits; ++k) {
+        std::size_t at = rng() % m.size();
+        switch (rng() % 3) {
+          case 0:
+            m[at] = alphabet[rng() % alphabet.size()];
+            break;
+          case 1:
+            m.erase(at, 1 + rng() % 3);
+            break;
+          default:
+            m.insert(at, 1, alphabet[rng() % alphabet.size()]);
+        }
+        if (m.empty()) m = "x";
+      }
+      HoaParse p = parse_hoa(text(m));
+      if (p.nba) {
+        ++ok;
+        EXPECT_FALSE(p.diags.has_errors());
+        EXPECT_EQ(p.nba->accepting.size(), p.nba->num_states());
+        for (const auto& es : p.nba->out)
+          for (const NbaEdge& e : es) EXPECT_LT(e.dst, p.nba->num_states());
+      } else {
+        ++errors;
+        EXPECT_TRUE(p.diags.has_errors()) << m;
+      }
+    }
+  }
+  EXPECT_GT(ok, 50);
+  EXPECT_GT(errors, 500);
 }
 
 TEST(Hoa, NoStartIsTheEmptyAutomaton) {
