@@ -23,10 +23,12 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 set(VRPC_FUZZ_FLAGS -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+# From compiler/common only what ltl and spec use (the rest needs OpenSSL etc.).
 file(GLOB vrpc_fuzz_module_srcs CONFIGURE_DEPENDS
-     ${VRPC_FUZZ_ROOT}/compiler/common/*.cc
      ${VRPC_FUZZ_ROOT}/compiler/ltl/*.cc
      ${VRPC_FUZZ_ROOT}/compiler/spec/*.cc)
+list(APPEND vrpc_fuzz_module_srcs ${VRPC_FUZZ_ROOT}/compiler/common/source.cc
+     ${VRPC_FUZZ_ROOT}/compiler/common/diagnostic.cc)
 
 add_executable(parse_fuzzer parse_fuzzer.cc ${vrpc_fuzz_module_srcs})
 target_include_directories(parse_fuzzer PRIVATE ${VRPC_FUZZ_ROOT})
