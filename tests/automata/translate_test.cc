@@ -11,6 +11,7 @@
 #include "compiler/automata/degeneralize.h"
 #include "compiler/automata/ltl_to_tgba.h"
 #include "compiler/automata/tgba.h"
+#include "compiler/automata/wdba.h"
 #include "compiler/ltl/print.h"
 #include "compiler/ltl/simplify.h"
 #include "verify/lasso_semantics.h"
@@ -161,6 +162,14 @@ TEST(Translate, AgreesWithSemanticsWithoutReductions) {
 
 TEST(Translate, AgreesWithSemanticsWithoutSimplification) {
   check_pipeline({.simplify = false, .reduce = true}, 1500, 11);
+}
+
+TEST(Translate, ProductWithNegationIsEmpty) {
+  std::mt19937_64 rng(99);
+  for (int i = 0; i < 1000; ++i) {
+    Formula f = random_formula(rng, 2 + static_cast<int>(rng() % 12));
+    ASSERT_TRUE(intersection_empty(translate(f), translate(Formula::Not(f)))) << ltl::to_string(f);
+  }
 }
 
 TEST(Translate, SimplifiedFormulaAgreesWithSemantics) {
