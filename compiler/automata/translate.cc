@@ -6,6 +6,8 @@
 // the minimal weak deterministic automaton (wdba.h) when it is smaller.
 #include "compiler/automata/translate.h"
 
+#include <algorithm>
+
 #include "compiler/automata/bdd_dict.h"
 #include "compiler/automata/degeneralize.h"
 #include "compiler/automata/ltl_to_tgba.h"
@@ -59,7 +61,8 @@ Nba reduce_ba(const Nba& b) {
   return nba_of_state_based_tgba(remerge(t));
 }
 
-Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba);
+Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
+                   bool check_children);
 
 /// Replaces `b` by the minimal WDBA of its language when that is smaller and
 /// exact: always for syntactic obligations, otherwise when the two language
@@ -73,15 +76,49 @@ void try_minimize_obligation(ltl::Formula f, ltl::Formula g, Nba& b, const Trans
       (wr.num_states() == b.num_states() && wr.num_edges() >= b.num_edges()))
     return;
   if (!f.is_syntactic_obligation() && !g.is_syntactic_obligation()) {
-    Nba neg = translate_impl(ltl::Formula::Not(f), opts, false);
+    Nba neg = translate_impl(ltl::Formula::Not(f), opts, false, false);
     if (!intersection_empty(*w, neg) || !intersection_empty(b, complement_weak_dba(*w))) return;
   }
   b = std::move(wr);
 }
 
-Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba) {
+/// Whether `a` accepts every word (one accepting state looping on true).
+bool is_universal_nba(const Nba& a) {
+  return a.num_states() == 1 && a.accepting[0] && a.out[0].size() == 1 &&
+         a.out[0][0].guard == bddtrue;
+}
+
+/// Replaces the temporal children of a top-level `&` / `|` whose automaton
+/// shows them valid or unsatisfiable by `1` / `0` (a cheap stand-in for
+/// Spot's language-containment simplifications: the WDBA of an obligation
+/// child is canonical, so a valid obligation is always caught).
+ltl::Formula drop_trivial_children(ltl::Formula g, const TranslateOptions& opts) {
+  if ((g.kind() != ltl::Op::kAnd && g.kind() != ltl::Op::kOr) || g.size() > 8) return g;
+  bool changed = false;
+  std::vector<ltl::Formula> kids;
+  for (ltl::Formula k : g.children()) {
+    if (!k.is_boolean() && k.length() <= 40) {
+      Nba a = translate_impl(k, opts, true, false);
+      if (a.num_edges() == 0) {
+        k = ltl::Formula::ff();
+        changed = true;
+      } else if (is_universal_nba(a)) {
+        k = ltl::Formula::tt();
+        changed = true;
+      }
+    }
+    kids.push_back(k);
+  }
+  if (!changed) return g;
+  ltl::Formula r = g.kind() == ltl::Op::kAnd ? ltl::Formula::And(kids) : ltl::Formula::Or(kids);
+  return ltl::simplify(r);
+}
+
+Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
+                   bool check_children) {
   ensure_bdd_init();
   ltl::Formula g = opts.simplify ? ltl::simplify(f) : ltl::nnf(f);
+  if (opts.simplify && opts.reduce && check_children) g = drop_trivial_children(g, opts);
   Tgba t = ltl_to_tgba(g, opts.simplify);
   if (opts.reduce) {
     t = scc_filter(t);
@@ -89,9 +126,33 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba) 
   } else {
     t = scc_filter(t);  // degeneralize needs marks confined to accepting SCCs
   }
-  Nba b = degeneralize(t);
-  if (opts.reduce) {
-    b = reduce_ba(b);
+  Nba b;
+  if (!opts.reduce) {
+    b = degeneralize(t);
+  } else {
+    // The order in which levels wait for the acceptance sets matters: try
+    // every order for up to 3 sets, else the given and the reversed one.
+    std::vector<unsigned> order;
+    for (unsigned i = 0; i < t.num_sets; ++i) order.push_back(i);
+    std::vector<std::vector<unsigned>> orders;
+    if (t.num_states() > 64) {
+      orders.push_back(order);
+    } else if (t.num_sets <= 3) {
+      do orders.push_back(order);
+      while (std::next_permutation(order.begin(), order.end()));
+    } else {
+      orders.push_back(order);
+      std::reverse(order.begin(), order.end());
+      orders.push_back(order);
+    }
+    bool first = true;
+    for (const auto& o : orders) {
+      Nba c = reduce_ba(degeneralize(t, o));
+      if (first || c.num_states() < b.num_states() ||
+          (c.num_states() == b.num_states() && c.num_edges() < b.num_edges()))
+        b = std::move(c);
+      first = false;
+    }
     // Large automata here are products of independent obligations (like
     // F a & F b & ...), already deterministic: the subset construction
     // would only cost time.
@@ -105,7 +166,7 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba) 
 }  // namespace
 
 Nba translate(ltl::Formula f, const TranslateOptions& opts) {
-  return translate_impl(f, opts, true);
+  return translate_impl(f, opts, true, true);
 }
 
 }  // namespace vrpc::automata

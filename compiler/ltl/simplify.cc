@@ -283,8 +283,25 @@ F s_G(F x) {
   return F::G(x);
 }
 
+F s_W(F a, F b);
+
+/// For `b` = `c | G a | ...`: the disjunction without `G a`, else null.
+F without_G(F b, F a) {
+  if (b.kind() != Op::kOr) return F();
+  std::vector<F> rest;
+  bool found = false;
+  for (F k : b.children()) {
+    if (!found && k.kind() == Op::kG && k[0] == a)
+      found = true;
+    else
+      rest.push_back(k);
+  }
+  return found ? F::Or(rest) : F();
+}
+
 F s_U(F a, F b) {
   if (b.is_eventual() || imp(a, b)) return b;
+  if (F rest = without_G(b, a)) return s_W(a, rest);  // a U (b | G a) = a W b
   if (a.is_tt()) return s_F(b);
   if (b.kind() == Op::kU && b[0] == a) return b;
   if (a.kind() == Op::kX && b.kind() == Op::kX) return s_X(F::U(a[0], b[0]));
@@ -301,6 +318,7 @@ F s_R(F a, F b) {
 
 F s_W(F a, F b) {
   if (imp(a, b)) return b;
+  if (F rest = without_G(b, a)) return s_W(a, rest);  // a W (b | G a) = a W b
   if (b.is_ff()) return s_G(a);
   if (a.is_universal()) return s_or({a, b});
   if (b.kind() == Op::kW && b[0] == a) return b;
@@ -358,6 +376,21 @@ F pair_up(Op op, F built) {
     if (op == Op::kOr && k.kind() == Op::kU) {
       partner = F::G(k[0]);
       repl = F::W(k[0], k[1]);
+    } else if (op == Op::kOr && k.kind() == Op::kF && k[0].kind() == Op::kAnd) {
+      // F(a & e) | G !a = !a W (a & e) for Boolean a and eventual e (the
+      // first a-position already has e, since e at j holds before j).
+      std::vector<F> boolean;
+      bool ok = true;
+      for (F c : k[0].children()) {
+        if (c.is_boolean())
+          boolean.push_back(c);
+        else
+          ok = ok && c.is_eventual();
+      }
+      if (!ok || boolean.empty()) continue;
+      F na = negate_nnf(F::And(boolean));
+      partner = F::G(na);
+      repl = F::W(na, k[0]);
     } else if (op == Op::kAnd && k.kind() == Op::kR) {
       partner = F::F(k[0]);
       repl = F::M(k[0], k[1]);
@@ -409,15 +442,20 @@ F s_and(std::vector<F> kids) {
     // that a disjunction of such conjunctions merges under one F).
     std::size_t nf = 0, ns = 0;
     for (F k : rest) {
-      if (k.kind() == Op::kF && !suspendable(k)) ++nf;
-      else if (suspendable(k)) ++ns;
+      if (k.kind() == Op::kF && !suspendable(k))
+        ++nf;
+      else if (suspendable(k))
+        ++ns;
     }
     if (nf == 1 && ns >= 1) {
       std::vector<F> inside, others;
       for (F k : rest) {
-        if (k.kind() == Op::kF && !suspendable(k)) inside.push_back(k[0]);
-        else if (suspendable(k)) inside.push_back(k);
-        else others.push_back(k);
+        if (k.kind() == Op::kF && !suspendable(k))
+          inside.push_back(k[0]);
+        else if (suspendable(k))
+          inside.push_back(k);
+        else
+          others.push_back(k);
       }
       others.push_back(F::F(F::And(inside)));
       rest = std::move(others);
