@@ -21,55 +21,77 @@ using ltl::Op;
 using Cube = std::vector<std::pair<int, bool>>;  // (var, positive)
 
 /// Minato–Morreale irredundant sum of products of the interval [lo, hi]
-/// (lo <= f <= hi), memoized on (lo, hi) since sub-BDDs are shared.
+/// (lo <= f <= hi). The recursion is memoized on (lo, hi), since sub-BDDs
+/// are shared; cubes are then emitted by walking the memoized recursion
+/// tree with a prefix stack (no cover is copied).
 class Isop {
  public:
   /// Appends to `cover` cubes whose disjunction lies in [lo, hi].
-  bdd run(const bdd& lo, const bdd& hi, std::vector<Cube>& cover) {
-    if (lo == bddfalse) return bddfalse;
-    if (hi == bddtrue) {
-      cover.emplace_back();
-      return bddtrue;
-    }
-    auto key = std::make_pair(lo.id(), hi.id());
-    if (auto it = memo_.find(key); it != memo_.end()) {
-      cover.insert(cover.end(), it->second.cubes.begin(), it->second.cubes.end());
-      return it->second.result;
-    }
-    int vl = lo == bddtrue ? INT32_MAX : bdd_var2level(bdd_var(lo));
-    int vh = hi == bddfalse ? INT32_MAX : bdd_var2level(bdd_var(hi));
-    int level = std::min(vl, vh);
-    int var = bdd_level2var(level);
-    bdd l0 = vl == level ? bdd_low(lo) : lo, l1 = vl == level ? bdd_high(lo) : lo;
-    bdd h0 = vh == level ? bdd_low(hi) : hi, h1 = vh == level ? bdd_high(hi) : hi;
-    std::vector<Cube> c0, c1, cs;
-    bdd r0 = run(l0 & !h1, h0, c0);
-    bdd r1 = run(l1 & !h0, h1, c1);
-    bdd rs = run((l0 & !r0) | (l1 & !r1), h0 & h1, cs);
-    Entry e;
-    for (Cube& c : c0) c.emplace_back(var, false), e.cubes.push_back(std::move(c));
-    for (Cube& c : c1) c.emplace_back(var, true), e.cubes.push_back(std::move(c));
-    for (Cube& c : cs) e.cubes.push_back(std::move(c));
-    e.result = (bdd_nithvar(var) & r0) | (bdd_ithvar(var) & r1) | rs;
-    e.lo = lo;
-    e.hi = hi;
-    cover.insert(cover.end(), e.cubes.begin(), e.cubes.end());
-    bdd result = e.result;
-    memo_.emplace(key, std::move(e));
-    return result;
+  void run(const bdd& lo, const bdd& hi, std::vector<Cube>& cover) {
+    compute(lo, hi);
+    Cube prefix;
+    emit(lo, hi, prefix, cover);
   }
 
  private:
-  struct PairHash {
-    std::size_t operator()(const std::pair<int, int>& p) const noexcept {
+  using Key = std::pair<int, int>;
+  struct KeyHash {
+    std::size_t operator()(const Key& p) const noexcept {
       return (static_cast<std::size_t>(p.first) << 32) ^ static_cast<std::size_t>(p.second);
     }
   };
   struct Entry {
-    bdd lo, hi, result;  // lo and hi keep the key's nodes alive
-    std::vector<Cube> cubes;
+    bdd result;
+    int var = 0;
+    bdd lo0, hi0, lo1, hi1, los, his;  // the three sub-intervals
   };
-  std::unordered_map<std::pair<int, int>, Entry, PairHash> memo_;
+
+  bdd compute(const bdd& lo, const bdd& hi) {
+    if (lo == bddfalse) return bddfalse;
+    if (hi == bddtrue) return bddtrue;
+    Key key(lo.id(), hi.id());
+    if (auto it = memo_.find(key); it != memo_.end()) return it->second.result;
+    int vl = lo == bddtrue ? INT32_MAX : bdd_var2level(bdd_var(lo));
+    int vh = hi == bddfalse ? INT32_MAX : bdd_var2level(bdd_var(hi));
+    int level = std::min(vl, vh);
+    Entry e;
+    e.var = bdd_level2var(level);
+    bdd l0 = vl == level ? bdd_low(lo) : lo, l1 = vl == level ? bdd_high(lo) : lo;
+    bdd h0 = vh == level ? bdd_low(hi) : hi, h1 = vh == level ? bdd_high(hi) : hi;
+    e.lo0 = l0 & !h1;
+    e.hi0 = h0;
+    bdd r0 = compute(e.lo0, e.hi0);
+    e.lo1 = l1 & !h0;
+    e.hi1 = h1;
+    bdd r1 = compute(e.lo1, e.hi1);
+    e.los = (l0 & !r0) | (l1 & !r1);
+    e.his = h0 & h1;
+    bdd rs = compute(e.los, e.his);
+    e.result = (bdd_nithvar(e.var) & r0) | (bdd_ithvar(e.var) & r1) | rs;
+    bdd result = e.result;
+    keep_.push_back(lo);
+    keep_.push_back(hi);
+    memo_.emplace(key, std::move(e));
+    return result;
+  }
+
+  void emit(const bdd& lo, const bdd& hi, Cube& prefix, std::vector<Cube>& cover) {
+    if (lo == bddfalse) return;
+    if (hi == bddtrue) {
+      cover.push_back(prefix);
+      return;
+    }
+    const Entry& e = memo_.at(Key(lo.id(), hi.id()));
+    prefix.emplace_back(e.var, false);
+    emit(e.lo0, e.hi0, prefix, cover);
+    prefix.back().second = true;
+    emit(e.lo1, e.hi1, prefix, cover);
+    prefix.pop_back();
+    emit(e.los, e.his, prefix, cover);
+  }
+
+  std::unordered_map<Key, Entry, KeyHash> memo_;
+  std::vector<bdd> keep_;  // keeps the keys' nodes alive
 };
 
 class Translator {
