@@ -114,11 +114,33 @@ ltl::Formula drop_trivial_children(ltl::Formula g, const TranslateOptions& opts)
   return ltl::simplify(r);
 }
 
+/// The pipeline after simplification: `g` is the NNF formula to translate,
+/// `f` the original one (for the obligation checks).
+Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions& opts,
+                         bool try_wdba);
+
 Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
                    bool check_children) {
   ensure_bdd_init();
-  ltl::Formula g = opts.simplify ? ltl::simplify(f) : ltl::nnf(f);
-  if (opts.simplify && opts.reduce && check_children) g = drop_trivial_children(g, opts);
+  if (!opts.simplify) return translate_simplified(f, ltl::nnf(f), opts, try_wdba);
+  ltl::Formula g = ltl::simplify(f);
+  if (opts.reduce && check_children) g = drop_trivial_children(g, opts);
+  Nba b = translate_simplified(f, g, opts, try_wdba);
+  if (opts.reduce && check_children && b.num_states() > 2) {
+    // The other direction of the suspension rewrites sometimes wins.
+    ltl::Formula g2 = ltl::simplify(f, {.merge_under_f = false});
+    if (g2 != g) {
+      Nba b2 = translate_simplified(f, g2, opts, try_wdba);
+      if (b2.num_states() < b.num_states() ||
+          (b2.num_states() == b.num_states() && b2.num_edges() < b.num_edges()))
+        b = std::move(b2);
+    }
+  }
+  return b;
+}
+
+Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions& opts,
+                         bool try_wdba) {
   Tgba t = ltl_to_tgba(g, opts.simplify);
   if (opts.reduce) {
     t = scc_filter(t);
@@ -137,7 +159,7 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
     std::vector<std::vector<unsigned>> orders;
     if (t.num_states() > 64) {
       orders.push_back(order);
-    } else if (t.num_sets <= 3) {
+    } else if (t.num_sets <= 3 || (t.num_sets == 4 && t.num_states() <= 24)) {
       do orders.push_back(order);
       while (std::next_permutation(order.begin(), order.end()));
     } else {

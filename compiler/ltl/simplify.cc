@@ -23,9 +23,12 @@ struct Memo {
   std::unordered_map<std::pair<std::uint32_t, std::uint32_t>, bool, PairHash> imp;
 };
 
+/// The SimplifyOptions of the running simplify() call.
+thread_local bool t_merge_under_f = true;
+
 Memo& memo() {
-  thread_local Memo m;
-  return m;
+  thread_local Memo m[2];
+  return m[t_merge_under_f ? 1 : 0];
 }
 
 F nnf_rec(F f, bool negated);
@@ -227,6 +230,15 @@ F s_F(F x) {
       out.push_back(s_F(F::Or(keep)));
       return s_or(std::move(out));
     }
+    case Op::kAnd: {
+      if (t_merge_under_f) break;
+      // F(a & s) = F a & s for suspendable s.
+      std::vector<F> keep, out;
+      for (F k : x.children()) (suspendable(k) ? out : keep).push_back(k);
+      if (out.empty()) break;
+      out.push_back(s_F(F::And(keep)));
+      return s_and(std::move(out));
+    }
     default:
       break;
   }
@@ -411,7 +423,48 @@ F pair_up(Op op, F built) {
   return op == Op::kAnd ? s_and(std::move(kids)) : s_or(std::move(kids));
 }
 
+/// In `A & (B & x | C)` with a sibling of the disjunction implying x,
+/// drops x: the result `A & (B | C)` is equivalent.
+F contextual_and(F built) {
+  if (built.kind() != Op::kAnd) return built;
+  std::vector<F> kids = built.children();
+  bool changed = false;
+  for (std::size_t i = 0; i < kids.size(); ++i) {
+    if (kids[i].kind() != Op::kOr) continue;
+    std::vector<F> disjuncts;
+    bool touched = false;
+    for (F d : kids[i].children()) {
+      if (d.kind() != Op::kAnd) {
+        disjuncts.push_back(d);
+        continue;
+      }
+      std::vector<F> keep;
+      for (F x : d.children()) {
+        bool implied = false;
+        for (std::size_t j = 0; j < kids.size() && !implied; ++j)
+          implied = j != i && imp(kids[j], x);
+        if (implied)
+          touched = true;
+        else
+          keep.push_back(x);
+      }
+      disjuncts.push_back(s_and(std::move(keep)));
+    }
+    if (touched) {
+      kids[i] = s_or(std::move(disjuncts));
+      changed = true;
+    }
+  }
+  return changed ? s_and(std::move(kids)) : built;
+}
+
+F s_and_raw(std::vector<F> kids);
+
 F s_and(std::vector<F> kids) {
+  return contextual_and(s_and_raw(std::move(kids)));
+}
+
+F s_and_raw(std::vector<F> kids) {
   F built = F::And(std::move(kids));
   if (built.kind() != Op::kAnd) return built;
   std::vector<F> rest, gs, xs, fgs;
@@ -447,7 +500,7 @@ F s_and(std::vector<F> kids) {
       else if (suspendable(k))
         ++ns;
     }
-    if (nf == 1 && ns >= 1) {
+    if (nf == 1 && ns >= 1 && t_merge_under_f) {
       std::vector<F> inside, others;
       for (F k : rest) {
         if (k.kind() == Op::kF && !suspendable(k))
@@ -509,7 +562,7 @@ F s_or(std::vector<F> kids) {
     // conjunction with one F child, F b & s', counts as F(b & s'): the
     // disjunction then needs one postponing state instead of one per child.
     std::vector<F> others, fable;
-    bool real = !fs.empty();
+    bool real = !fs.empty() && t_merge_under_f;
     for (F k : rest) {
       if (!suspendable(k)) {
         others.push_back(k);
@@ -615,7 +668,12 @@ bool syntactic_implies(Formula f, Formula g) {
   return imp(f, g);
 }
 
-Formula simplify(Formula f) {
+Formula simplify(Formula f, const SimplifyOptions& opts) {
+  struct Mode {
+    bool saved = t_merge_under_f;
+    ~Mode() { t_merge_under_f = saved; }
+  } mode;
+  t_merge_under_f = opts.merge_under_f;
   Formula r = simp_rec(nnf(f));
   // A second pass catches rewrites enabled by the first one.
   Formula r2 = simp_rec(r);

@@ -23,6 +23,14 @@ Formula negate_nnf(Formula f);
 /// word satisfying `f` satisfies `g`. Results are memoized.
 bool syntactic_implies(Formula f, Formula g);
 
+/// Choices between rewrites that go either way.
+struct SimplifyOptions {
+  /// Gather suspendable formulas under F: `F a | G F b` -> `F(a | G F b)`,
+  /// `F a & G F b` -> `F(a & G F b)` when that lets disjuncts share one F;
+  /// when false, pull them out instead: `F(a & G F b)` -> `F a & G F b`.
+  bool merge_under_f = true;
+};
+
 /// Simplifies `f` into an equivalent NNF formula, usually smaller. Rules:
 /// pure eventualities (`F e` = `e`, `a U e` = `e`), pure universalities
 /// (`G u` = `u`, `a R u` = `u`), suspension (`X s` = `s` for `s` both
@@ -30,6 +38,6 @@ bool syntactic_implies(Formula f, Formula g);
 /// `X a & X b` = `X(a & b)`, `G F a | G F b` = `G F(a | b)`, `F(a U b)` = `F b`,
 /// `G(a R b)` = `G b`, and implication-based pruning of `&`/`|` children and
 /// of `U`/`R`/`W`/`M` operands. Results are memoized.
-Formula simplify(Formula f);
+Formula simplify(Formula f, const SimplifyOptions& opts = {});
 
 }  // namespace vrpc::ltl
