@@ -43,6 +43,10 @@ add_subdirectory(compiler)
 add_subdirectory(verify)
 add_subdirectory(runtime)
 
+if(VRPC_FUZZ)
+  add_subdirectory(tests/fuzz)  # libFuzzer harnesses (clang); see tests/fuzz/README.md
+endif()
+
 if(VRPC_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -32,6 +32,8 @@ int main(int argc, char** argv) {
       {"ltl2nba", "Translate formulas (one per line) to HOA, or print statistics",
        register_ltl2nba},
       {"fmt", "Print a mission file in canonical form", register_fmt},
+      {"compile", "Plan a mission on its map (TL-RRT*) and write the mission bundle",
+       register_compile},
   };
   std::vector<std::pair<CLI::App*, Action>> actions;
   for (const Sub& s : subs) {

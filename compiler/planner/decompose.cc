@@ -63,7 +63,7 @@ LassoRun replay(const Lasso& lasso, const NbaView& nba, const Workspace& ws) {
     for (StateId s : run_between(nba, from, to, word)) states.push_back(s);
     letters.insert(letters.end(), word.begin(), word.end());
   };
-  Point2 x0 = lasso.prefix[0].x;
+  Point x0 = lasso.prefix[0].x;
   append(r.prefix_letters, r.prefix_states, nba.initial(), lasso.prefix[0].q,
          {WordLetter{ws.label(x0), x0}});
   for (std::size_t i = 0; i + 1 < lasso.prefix.size(); ++i)
@@ -91,66 +91,89 @@ std::vector<Subgoal> decompose(const Lasso& lasso, const NbaView& nba, const Wor
     g.avoid = loop->guard.cubes.empty() ? 0 : forbid;
   };
 
-  // Walks letters with their states from state `q`, position `pos`; cuts
-  // where the state changes; merges changes at the same place.
-  auto cut = [&](Phase phase, StateId q, Point2 pos, const std::vector<WordLetter>& letters,
-                 const std::vector<StateId>& states) {
-    Subgoal cur;
-    auto begin = [&](StateId from, Point2 at) {
-      cur = Subgoal{};
-      cur.phase = phase;
-      cur.from = from;
-      cur.to = from;
-      cur.start = at;
-      cur.path = {at};
-      self_loop_avoid(from, cur);
-    };
-    begin(q, pos);
-    StateId prev = q;
-    bool open_change = false;  // cur has fired and may still merge
-    for (std::size_t j = 0; j < letters.size(); ++j) {
-      const WordLetter& w = letters[j];
-      StateId s = states[j];
-      if (open_change && (s == prev || distance(w.at, cur.locate) > 1e-9)) {
-        out.push_back(cur);
-        begin(prev, cur.locate);
-        open_change = false;
-      }
-      if (distance(cur.path.back(), w.at) > 1e-9) cur.path.push_back(w.at);
-      if (s != prev) {
-        const NbaView::Edge* e = edge(nba, prev, s);
-        if (!open_change) {
-          cur.locate = w.at;
-          cur.label = w.label;
-        }
-        cur.edges.emplace_back(prev, s);
-        cur.to = s;
-        if (e)
-          for (const automata::Cube& c : e->guard.cubes)
-            if (c.holds(w.label)) {
-              cur.need.pos |= c.pos;
-              cur.need.neg |= c.neg;
-              break;
-            }
-        open_change = true;
-      }
-      prev = s;
-    }
-    if (open_change) out.push_back(cur);
-    return prev;
-  };
+  // Walk the prefix letters then one cycle's, from the initial state; cut
+  // where the state changes, merging changes read at the same place. A
+  // subgoal is in the prefix when the letter that fires it is.
+  std::vector<WordLetter> letters = run.prefix_letters;
+  letters.insert(letters.end(), run.cycle_letters.begin(), run.cycle_letters.end());
+  std::vector<StateId> states = run.prefix_states;
+  states.insert(states.end(), run.cycle_states.begin(), run.cycle_states.end());
+  const std::size_t prefix_len = run.prefix_letters.size();
 
-  StateId q = cut(Phase::kPrefix, nba.initial(), lasso.prefix[0].x, run.prefix_letters,
-                  run.prefix_states);
-  std::size_t before = out.size();
-  cut(Phase::kSuffix, q, lasso.suffix[0].x, run.cycle_letters, run.cycle_states);
-  if (out.size() == before) {  // the cycle never changes state: hold it
+  Subgoal cur;
+  auto begin = [&](StateId from, Point at) {
+    cur = Subgoal{};
+    cur.from = cur.to = from;
+    cur.start = at;
+    cur.path = {at};
+    self_loop_avoid(from, cur);
+  };
+  begin(nba.initial(), lasso.prefix[0].x);
+  StateId prev = nba.initial();
+  bool open_change = false;  // cur has fired and may still merge
+  std::size_t suffix_changes = 0;
+  for (std::size_t j = 0; j < letters.size(); ++j) {
+    const WordLetter& w = letters[j];
+    StateId s = states[j];
+    if (open_change && (s == prev || distance(w.at, cur.locate) > 1e-9)) {
+      out.push_back(cur);
+      begin(prev, cur.locate);
+      open_change = false;
+    }
+    if (distance(cur.path.back(), w.at) > 1e-9) cur.path.push_back(w.at);
+    if (s != prev) {
+      if (!open_change) {
+        cur.locate = w.at;
+        cur.label = w.label;
+        cur.phase = j < prefix_len ? Phase::kPrefix : Phase::kSuffix;
+        if (j >= prefix_len) ++suffix_changes;
+      }
+      cur.edges.emplace_back(prev, s);
+      cur.to = s;
+      if (const NbaView::Edge* e = edge(nba, prev, s))
+        for (const automata::Cube& c : e->guard.cubes)
+          if (c.holds(w.label)) {
+            cur.need.pos |= c.pos;
+            cur.need.neg |= c.neg;
+            break;
+          }
+      open_change = true;
+    }
+    prev = s;
+  }
+  if (open_change) out.push_back(cur);
+  // A step that needs no proposition true (only negations: "leave the
+  // nurse") has nothing to go to: fold it into the step after it.
+  for (std::size_t i = 0; i + 1 < out.size();) {
+    if (out[i].need.pos != 0 || out[i + 1].phase != out[i].phase) {
+      ++i;
+      continue;
+    }
+    Subgoal& next = out[i + 1];
+    next.edges.insert(next.edges.begin(), out[i].edges.begin(), out[i].edges.end());
+    next.need.neg |= out[i].need.neg & ~next.need.pos;
+    next.from = out[i].from;
+    next.from_has_self_loop = out[i].from_has_self_loop;
+    std::vector<Point> path = out[i].path;
+    for (Point p : next.path)
+      if (distance(path.back(), p) > 1e-9) path.push_back(p);
+    next.path = std::move(path);
+    next.start = out[i].start;
+    out.erase(out.begin() + static_cast<std::ptrdiff_t>(i));
+  }
+  // What the step goes to is not something to avoid on the way.
+  for (Subgoal& g : out) g.avoid &= ~g.need.pos;
+  if (suffix_changes == 0) {  // the cycle never changes state: hold it
+    StateId q = run.prefix_states.back();
     Subgoal hold;
     hold.phase = Phase::kSuffix;
     hold.from = hold.to = q;
-    hold.start = hold.locate = lasso.suffix[0].x;
-    for (const LassoStep& s : lasso.suffix) hold.path.push_back(s.x);
-    hold.label = ws.label(hold.start);
+    hold.start = out.empty() ? lasso.prefix[0].x : out.back().locate;
+    hold.locate = lasso.suffix[0].x;
+    hold.path = {hold.start};
+    for (const LassoStep& st : lasso.suffix)
+      if (distance(hold.path.back(), st.x) > 1e-9) hold.path.push_back(st.x);
+    hold.label = ws.label(hold.locate);
     self_loop_avoid(q, hold);
     out.push_back(hold);
   }

@@ -31,9 +31,9 @@ struct Subgoal {
   automata::Cube need;                ///< literals the edges' guards require of that label
   automata::Letter avoid = 0;         ///< propositions the self-loop of `from` forbids
   bool from_has_self_loop = true;     ///< false: the transition must happen at the next letter
-  Point2 start;                       ///< where the subgoal begins
-  Point2 locate;                      ///< where the firing label is first read (the target point)
-  std::vector<Point2> path;           ///< planned waypoints from start to locate
+  Point start;                       ///< where the subgoal begins
+  Point locate;                      ///< where the firing label is first read (the target point)
+  std::vector<Point> path;           ///< planned waypoints from start to locate
 };
 
 /// The NBA run along a lasso, letter by letter.
@@ -49,7 +49,9 @@ struct LassoRun {
 /// std::logic_error if no such run exists (the lasso is not a plan).
 LassoRun replay(const Lasso& lasso, const NbaView& nba, const Workspace& ws);
 
-/// The subgoals of a lasso: the prefix's, then one cycle's. A cycle with no
+/// The subgoals of a lasso, in execution order: those fired in the prefix,
+/// then those of one cycle (a subgoal belongs to the phase of the letter that
+/// fires it; its path starts where the previous one located). A cycle with no
 /// state change yields one suffix subgoal with from == to (hold the accepting
 /// state by looping its path).
 std::vector<Subgoal> decompose(const Lasso& lasso, const NbaView& nba, const Workspace& ws);

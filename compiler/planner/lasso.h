@@ -11,7 +11,7 @@ namespace vrpc::planner {
 
 /// A waypoint with the NBA state reached on arriving there.
 struct LassoStep {
-  Point2 x;                ///< position
+  Point x;                ///< position
   automata::StateId q = 0; ///< NBA state after reading the letters up to x
 };
 

@@ -10,6 +10,7 @@
 
 #include "compiler/automata/bdd_dict.h"
 #include "compiler/ltl/print.h"
+#include "compiler/planner/guide.h"
 #include "compiler/planner/nba_view.h"
 
 namespace vrpc::planner {
@@ -42,14 +43,15 @@ class ProductTree {
     std::vector<int> children;
   };
   struct Vertex {
-    Point2 x;
+    Point x;
     std::vector<int> nodes;
   };
 
   ProductTree(const NbaView& view, const Workspace& ws, const PlannerParams& p,
-              std::vector<int> bias_distance)
-      : view_(view), ws_(ws), p_(p), dist_(std::move(bias_distance)),
-        by_state_(view.num_states()), nn_state_(view.num_states()) {
+              std::vector<int> bias_distance, const Guide& guide)
+      : view_(view), ws_(ws), p_(p), guide_(guide), dist_(std::move(bias_distance)),
+        by_state_(view.num_states()), nn_state_(view.num_states()),
+        closest_(view.num_states(), std::vector<std::vector<std::pair<float, int>>>(ws.props().size())) {
     auto d = [this](const int& a, const int& b) { return distance(pos(a), pos(b)); };
     nn_.setDistanceFunction(d);
     for (auto& n : nn_state_) {
@@ -59,7 +61,7 @@ class ProductTree {
   }
 
   /// Adds a root vertex at x with product nodes for `states`, cost 0.
-  void add_root(Point2 x, const std::vector<StateId>& states) {
+  void add_root(Point x, const std::vector<StateId>& states) {
     int v = add_vertex(x);
     for (StateId q : states) add_node(v, q, -1, 0);
   }
@@ -68,6 +70,19 @@ class ProductTree {
   const Vertex& vertex(int i) const { return vertices_[static_cast<std::size_t>(i)]; }
   std::size_t num_nodes() const { return nodes_.size(); }
   const std::vector<int>& nodes_in(StateId q) const { return by_state_[q]; }
+  /// Per NBA state, the guide distance of its vertex closest to each proposition.
+  std::string closest_summary() const {
+    std::ostringstream ss;
+    for (StateId q = 0; q < closest_.size(); ++q) {
+      ss << "   q" << q << ":";
+      for (const auto& l : closest_[q]) {
+        if (l.empty()) ss << " -";
+        else ss << " " << l.front().first << "@(" << vertex(l.front().second).x.x << "," << vertex(l.front().second).x.y << ")";
+      }
+      ss << "\n";
+    }
+    return ss.str();
+  }
 
   /// The path of product steps from a root to node i.
   std::vector<LassoStep> path_to(int i) const {
@@ -82,31 +97,39 @@ class ProductTree {
     std::uniform_real_distribution<double> u01(0, 1);
     Box b = ws_.bounds();
     auto uniform = [&] {
-      return Point2{b.lo.x + u01(rng) * (b.hi.x - b.lo.x), b.lo.y + u01(rng) * (b.hi.y - b.lo.y)};
+      return Point{b.min.x + u01(rng) * (b.max.x - b.min.x), b.min.y + u01(rng) * (b.max.y - b.min.y)};
     };
     // Grow the layer of one NBA state (an RRT per layer, joined by the NBA
     // transitions found at every new point): toward where the next guard
     // holds with probability goal_bias, else toward a uniform sample.
     std::optional<StateId> q_from = pick_source_state(rng);
     if (!q_from) return {};
-    std::optional<Point2> target;
+    std::optional<std::pair<Point, int>> target;
     if (u01(rng) < p_.goal_bias) target = pick_target(*q_from, rng);
-    Point2 x_rand = target ? *target : uniform();
+    Point x_rand = target ? target->first : uniform();
     query_ = x_rand;
-    int near_vertex = nn_state_[*q_from]->nearest(-1);
-    Point2 from = vertex(near_vertex).x;
+    int near_vertex = target && target->second >= 0 ? target->second
+                                                    : nn_state_[*q_from]->nearest(-1);
+    Point from = vertex(near_vertex).x;
     double d = distance(from, x_rand);
     if (d < kEps) return {};
-    Point2 x_new = d <= p_.step_size ? x_rand : lerp(from, x_rand, p_.step_size / d);
+    Point x_new = d <= p_.step_size ? x_rand : lerp(from, x_rand, p_.step_size / d);
     if (!ws_.valid(x_new)) return {};
 
     // Near vertices, in a deterministic order.
     double n = static_cast<double>(vertices_.size()) + 1;
     double r = std::max(p_.step_size * 1.001,
                         std::min(p_.near_radius, p_.gamma * std::sqrt(std::log(n) / n)));
+    // k-nearest RRT* (k = e(1 + 1/d) log n, d = 2) within the radius: the
+    // radius alone lets biased sampling pile hundreds of vertices into one
+    // neighbourhood.
     std::vector<int> near;
     query_ = x_new;
-    nn_.nearestR(-1, r, near);
+    std::size_t k = static_cast<std::size_t>(std::ceil(4.08 * std::log(n))) + 1;
+    nn_.nearestK(-1, k, near);
+    near.erase(std::remove_if(near.begin(), near.end(),
+                              [&](int v) { return distance(vertex(v).x, x_new) > r; }),
+               near.end());
     {
       std::vector<std::pair<double, int>> by_distance;
       by_distance.reserve(near.size());
@@ -124,7 +147,7 @@ class ProductTree {
     std::map<StateId, Best> best;
     std::vector<int> connectable;
     for (int v : near) {
-      Point2 xv = vertex(v).x;
+      Point xv = vertex(v).x;
       if (!ws_.valid(xv, x_new)) continue;
       connectable.push_back(v);
       std::vector<Letter> letters = segment_letters(ws_, xv, x_new);
@@ -148,7 +171,7 @@ class ProductTree {
     // explored, instead of growing its own tree from scratch).
     const std::size_t new_count = created.size();
     for (int v : connectable) {
-      Point2 xv = vertex(v).x;
+      Point xv = vertex(v).x;
       std::vector<Letter> letters = segment_letters(ws_, x_new, xv);
       double len = distance(xv, x_new);
       for (std::size_t k = 0; k < new_count; ++k) {
@@ -170,9 +193,9 @@ class ProductTree {
   }
 
  private:
-  Point2 pos(int i) const { return i < 0 ? query_ : vertex(i).x; }
+  Point pos(int i) const { return i < 0 ? query_ : vertex(i).x; }
 
-  int add_vertex(Point2 x) {
+  int add_vertex(Point x) {
     vertices_.push_back({x, {}});
     int v = static_cast<int>(vertices_.size() - 1);
     nn_.add(v);
@@ -187,6 +210,7 @@ class ProductTree {
     by_state_[q].push_back(i);
     // The per-state index holds vertices that carry a node in state q.
     nn_state_[q]->add(v);
+    note_closest(v, q);
     return i;
   }
 
@@ -225,7 +249,7 @@ class ProductTree {
 
   /// A point where the guard of an NBA edge leading closer to the target
   /// holds (from q_from), or nullopt.
-  std::optional<Point2> pick_target(StateId q_from, std::mt19937_64& rng) {
+  std::optional<std::pair<Point, int>> pick_target(StateId q_from, std::mt19937_64& rng) {
     std::vector<const NbaView::Edge*> edges;
     auto collect = [&](bool likely, bool descending) {
       for (const NbaView::Edge& e : view_.out(q_from))
@@ -247,19 +271,49 @@ class ProductTree {
       if (c.pos >> i & 1) pos.push_back(i);
     if (pos.empty()) return std::nullopt;  // only negations: uniform sampling does it
     std::size_t i = pos[std::uniform_int_distribution<std::size_t>(0, pos.size() - 1)(rng)];
-    return ws_.sample_where(i, rng);
+    // Walk down the geodesic field from one of the layer's vertices closest
+    // to where the proposition holds; once there, sample inside.
+    const auto& best = closest_[q_from][i];
+    if (!best.empty()) {
+      int v = best[std::uniform_int_distribution<std::size_t>(0, best.size() - 1)(rng)].second;
+      Point x = vertex(v).x;
+      if (guide_.distance_to(i, x) > 0 && std::isfinite(guide_.distance_to(i, x))) {
+        std::uniform_real_distribution<double> jitter(-0.5 * guide_.cell(), 0.5 * guide_.cell());
+        Point y = guide_.descend(i, x, 0.8 * p_.step_size);
+        return std::make_pair(Point{y.x + jitter(rng), y.y + jitter(rng)}, v);
+      }
+    }
+    if (auto x = ws_.sample_where(i, rng)) return std::make_pair(*x, -1);
+    return std::nullopt;
+  }
+
+  /// Keeps, per NBA state and proposition, the vertices nearest (by the
+  /// guide) to where the proposition holds.
+  void note_closest(int v, StateId q) {
+    constexpr std::size_t kKeep = 12;
+    for (std::size_t i = 0; i < closest_[q].size(); ++i) {
+      float d = static_cast<float>(guide_.distance_to(i, vertex(v).x));
+      if (!std::isfinite(d)) continue;
+      auto& list = closest_[q][i];
+      if (list.size() == kKeep && d >= list.back().first) continue;
+      list.insert(std::upper_bound(list.begin(), list.end(), std::make_pair(d, v)), {d, v});
+      if (list.size() > kKeep) list.pop_back();
+    }
   }
 
   const NbaView& view_;
   const Workspace& ws_;
   const PlannerParams& p_;
+  const Guide& guide_;
   std::vector<int> dist_;
   std::vector<Vertex> vertices_;
   std::vector<Node> nodes_;
   std::vector<std::vector<int>> by_state_;
-  Point2 query_;
+  Point query_;
   ompl::NearestNeighborsGNATNoThreadSafety<int> nn_;
   std::vector<std::unique_ptr<ompl::NearestNeighborsGNATNoThreadSafety<int>>> nn_state_;
+  // closest_[q][prop]: (guide distance, vertex), ascending.
+  std::vector<std::vector<std::vector<std::pair<float, int>>>> closest_;
 };
 
 }  // namespace
@@ -272,12 +326,15 @@ struct TlRrtStar::Impl {
     std::vector<std::pair<int, double>> closings;  // (suffix node, closing length)
   };
 
-  Impl(const automata::Nba& nba, const Workspace& ws, Point2 start, const PlannerParams& p)
+  Impl(const automata::Nba& nba, const Workspace& ws, Point start, const PlannerParams& p)
       : ws(ws), params(p), view(nba, ws), start(start),
         rng(static_cast<std::uint64_t>(p.seed)) {
     std::vector<int> to_acc(view.num_states());
     for (StateId q = 0; q < view.num_states(); ++q) to_acc[q] = view.bias_to_acceptance(q);
-    prefix = std::make_unique<ProductTree>(view, ws, params, to_acc);
+    Box b = ws.bounds();
+    double cell = std::clamp(std::sqrt(b.width() * b.height() / 8000.0), 0.1, 0.3);
+    guide = std::make_unique<Guide>(ws, cell);
+    prefix = std::make_unique<ProductTree>(view, ws, params, to_acc, *guide);
     start_valid = ws.valid(start);
     if (start_valid) {
       roots = view.advance(view.initial(), {ws.label(start)});
@@ -296,7 +353,7 @@ struct TlRrtStar::Impl {
         view.recurrent_accepting().end())
       return;
     // Keep candidates apart: one per NBA state and step-size neighbourhood.
-    Point2 x = prefix->vertex(prefix->node(ni).vertex).x;
+    Point x = prefix->vertex(prefix->node(ni).vertex).x;
     for (int g : goals)
       if (prefix->node(g).q == q &&
           distance(prefix->vertex(prefix->node(g).vertex).x, x) < params.step_size)
@@ -308,15 +365,19 @@ struct TlRrtStar::Impl {
     for (Suffix& s : suffixes)
       if (s.goal == goal) return s;
     StateId qf = prefix->node(goal).q;
-    Point2 xf = prefix->vertex(prefix->node(goal).vertex).x;
+    Point xf = prefix->vertex(prefix->node(goal).vertex).x;
     // Bias toward coming back to qf; qf itself counts as the length of the
     // shortest cycle through it, so the tree first leaves it.
     std::vector<int> d = view.distances_to(qf);
     int cycle = kUnreachable;
-    for (const NbaView::Edge& e : view.out(qf))
-      if (e.possible && d[e.dst] != kUnreachable) cycle = std::min(cycle, d[e.dst] + 1);
+    for (bool likely : {true, false}) {
+      for (const NbaView::Edge& e : view.out(qf))
+        if ((likely ? e.likely : e.possible) && e.dst != qf && d[e.dst] != kUnreachable)
+          cycle = std::min(cycle, d[e.dst] + 1);
+      if (cycle != kUnreachable) break;
+    }
     d[qf] = cycle;
-    auto tree = std::make_unique<ProductTree>(view, ws, params, d);
+    auto tree = std::make_unique<ProductTree>(view, ws, params, d, *guide);
     tree->add_root(xf, {qf});
     suffixes.push_back({goal, std::move(tree), {}});
     Suffix& s = suffixes.back();
@@ -329,9 +390,9 @@ struct TlRrtStar::Impl {
 
   void check_closing(Suffix& s, int ni) {
     const ProductTree& t = *s.tree;
-    Point2 x = t.vertex(t.node(ni).vertex).x;
+    Point x = t.vertex(t.node(ni).vertex).x;
     StateId qf = prefix->node(s.goal).q;
-    Point2 xf = prefix->vertex(prefix->node(s.goal).vertex).x;
+    Point xf = prefix->vertex(prefix->node(s.goal).vertex).x;
     double d = distance(x, xf);
     if (d > params.near_radius || !ws.valid(x, xf)) return;
     std::vector<StateId> next = view.advance(t.node(ni).q, segment_letters(ws, x, xf));
@@ -415,7 +476,7 @@ struct TlRrtStar::Impl {
     for (const Suffix& s : suffixes) {
       ss << " goal node " << s.goal << " q " << prefix->node(s.goal).q << " at " << prefix->vertex(prefix->node(s.goal).vertex).x.x << "," << prefix->vertex(prefix->node(s.goal).vertex).x.y << " nodes " << s.tree->num_nodes() << " closings " << s.closings.size() << " per state:";
       for (StateId q = 0; q < view.num_states(); ++q) ss << " " << s.tree->nodes_in(q).size();
-      ss << "\n";
+      ss << "\n" << s.tree->closest_summary();
     }
     return ss.str();
   }
@@ -452,11 +513,12 @@ struct TlRrtStar::Impl {
   const Workspace& ws;
   PlannerParams params;
   NbaView view;
-  Point2 start;
+  Point start;
   std::mt19937_64 rng;
   bool start_valid = false;
   bool feasible = false;
   std::vector<StateId> roots;
+  std::unique_ptr<Guide> guide;
   std::unique_ptr<ProductTree> prefix;
   std::vector<int> goals;
   std::vector<Suffix> suffixes;
@@ -464,7 +526,7 @@ struct TlRrtStar::Impl {
   PlannerStats stats;
 };
 
-TlRrtStar::TlRrtStar(const automata::Nba& nba, const Workspace& ws, Point2 start,
+TlRrtStar::TlRrtStar(const automata::Nba& nba, const Workspace& ws, Point start,
                      const PlannerParams& params)
     : impl_(std::make_unique<Impl>(nba, ws, start, params)) {}
 TlRrtStar::~TlRrtStar() = default;

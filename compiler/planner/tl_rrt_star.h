@@ -66,7 +66,7 @@ class TlRrtStar {
  public:
   /// Sets up over `nba` (its propositions must be among ws.props()) from
   /// `start`. Both must outlive the planner.
-  TlRrtStar(const automata::Nba& nba, const Workspace& ws, Point2 start,
+  TlRrtStar(const automata::Nba& nba, const Workspace& ws, Point start,
             const PlannerParams& params = {});
   ~TlRrtStar();
   TlRrtStar(const TlRrtStar&) = delete;

@@ -2,7 +2,7 @@
 
 namespace vrpc::planner {
 
-std::vector<WordLetter> segment_word(const Workspace& ws, Point2 a, Point2 b) {
+std::vector<WordLetter> segment_word(const Workspace& ws, Point a, Point b) {
   std::vector<WordLetter> out;
   const automata::Letter la = ws.label(a), lb = ws.label(b);
   if (distance(a, b) > 0) {
@@ -17,7 +17,7 @@ std::vector<WordLetter> segment_word(const Workspace& ws, Point2 a, Point2 b) {
   return out;
 }
 
-std::vector<automata::Letter> segment_letters(const Workspace& ws, Point2 a, Point2 b) {
+std::vector<automata::Letter> segment_letters(const Workspace& ws, Point a, Point b) {
   std::vector<automata::Letter> out;
   for (const WordLetter& w : segment_word(ws, a, b)) out.push_back(w.label);
   return out;

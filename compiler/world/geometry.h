@@ -29,7 +29,7 @@ inline double cross(Point a, Point b) {
 }
 /// Euclidean length.
 inline double norm(Point a) {
-  return std::hypot(a.x, a.y);
+  return std::sqrt(a.x * a.x + a.y * a.y);  // not hypot: this is on the planner's hot path
 }
 /// Euclidean distance.
 inline double distance(Point a, Point b) {

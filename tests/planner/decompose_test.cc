@@ -21,7 +21,7 @@ struct Fixture {
                    0.2};
   Lasso plan(Formula f, automata::Nba& nba) {
     nba = automata::translate(f);
-    TlRrtStar p(nba, ws, Point2{0.5, 0.5});
+    TlRrtStar p(nba, ws, Point{0.5, 0.5});
     EXPECT_EQ(p.solve(Termination{6000}), PlanStatus::kExact) << p.explain();
     return p.best();
   }

@@ -12,7 +12,7 @@ namespace vrpc::planner::testing {
 
 struct Rect {
   double x0, y0, x1, y1;
-  bool contains(Point2 p, double inflate = 0) const {
+  bool contains(Point p, double inflate = 0) const {
     return p.x >= x0 - inflate && p.x <= x1 + inflate && p.y >= y0 - inflate &&
            p.y <= y1 + inflate;
   }
@@ -32,14 +32,14 @@ class RectWorkspace : public Workspace {
 
   const std::vector<ltl::Formula>& props() const override { return props_; }
   Box bounds() const override { return bounds_; }
-  bool valid(Point2 p) const override {
-    if (p.x < bounds_.lo.x || p.y < bounds_.lo.y || p.x > bounds_.hi.x || p.y > bounds_.hi.y)
+  bool valid(Point p) const override {
+    if (p.x < bounds_.min.x || p.y < bounds_.min.y || p.x > bounds_.max.x || p.y > bounds_.max.y)
       return false;
     for (const Rect& o : obstacles_)
       if (o.contains(p, radius_)) return false;
     return true;
   }
-  bool valid(Point2 a, Point2 b) const override {
+  bool valid(Point a, Point b) const override {
     for (const Rect& o : obstacles_) {
       Rect r{o.x0 - radius_, o.y0 - radius_, o.x1 + radius_, o.y1 + radius_};
       double t0, t1;
@@ -47,13 +47,13 @@ class RectWorkspace : public Workspace {
     }
     return valid(a) && valid(b);
   }
-  automata::Letter label(Point2 p) const override {
+  automata::Letter label(Point p) const override {
     automata::Letter l = 0;
     for (std::size_t i = 0; i < regions_.size(); ++i)
       if (regions_[i].second.contains(p)) l |= automata::Letter{1} << i;
     return l;
   }
-  std::vector<LabelPiece> pieces(Point2 a, Point2 b) const override {
+  std::vector<LabelPiece> pieces(Point a, Point b) const override {
     std::vector<double> ts{0, 1};
     for (auto& [f, r] : regions_) {
       double t0, t1;
@@ -74,18 +74,18 @@ class RectWorkspace : public Workspace {
     }
     return out;
   }
-  std::optional<Point2> sample_where(std::size_t prop, std::mt19937_64& rng) const override {
+  std::optional<Point> sample_where(std::size_t prop, std::mt19937_64& rng) const override {
     const Rect& r = regions_.at(prop).second;
     std::uniform_real_distribution<double> u(0, 1);
     for (int k = 0; k < 50; ++k) {
-      Point2 p{r.x0 + u(rng) * (r.x1 - r.x0), r.y0 + u(rng) * (r.y1 - r.y0)};
+      Point p{r.x0 + u(rng) * (r.x1 - r.x0), r.y0 + u(rng) * (r.y1 - r.y0)};
       if (valid(p)) return p;
     }
     return std::nullopt;
   }
 
   /// Liang–Barsky: the parameter interval of a→b inside r, if non-empty.
-  static bool clip(Point2 a, Point2 b, const Rect& r, double& t0, double& t1) {
+  static bool clip(Point a, Point b, const Rect& r, double& t0, double& t1) {
     t0 = 0, t1 = 1;
     double dx = b.x - a.x, dy = b.y - a.y;
     double p[4] = {-dx, dx, -dy, dy};

@@ -24,7 +24,7 @@ automata::LassoWord word_of(const Lasso& l, const Workspace& ws) {
     for (automata::Letter c : segment_letters(ws, l.prefix[i].x, l.prefix[i + 1].x))
       w.prefix.push_back(c);
   for (std::size_t i = 0; i < l.suffix.size(); ++i) {
-    Point2 a = l.suffix[i].x, b = l.suffix[(i + 1) % l.suffix.size()].x;
+    Point a = l.suffix[i].x, b = l.suffix[(i + 1) % l.suffix.size()].x;
     for (automata::Letter c : segment_letters(ws, a, b)) w.cycle.push_back(c);
   }
   return w;
@@ -69,7 +69,7 @@ TEST(TlRrtStar, FindsValidLassosForRecurrenceAndSequencing) {
     for (double seed : {1.0, 2.0, 3.0}) {
       PlannerParams p;
       p.seed = seed;
-      TlRrtStar planner(nba, w.ws, Point2{0.5, 0.5}, p);
+      TlRrtStar planner(nba, w.ws, Point{0.5, 0.5}, p);
       PlanStatus s = planner.solve(Termination{6000});
       ASSERT_EQ(s, PlanStatus::kExact) << ltl::to_string(f) << " seed " << seed << ": "
                                        << planner.explain();
@@ -84,7 +84,7 @@ TEST(TlRrtStar, DeterministicForASeedAndAnytime) {
   automata::Nba nba = automata::translate(f);
   PlannerParams p;
   p.seed = 7;
-  TlRrtStar p1(nba, w.ws, Point2{0.5, 0.5}, p), p2(nba, w.ws, Point2{0.5, 0.5}, p);
+  TlRrtStar p1(nba, w.ws, Point{0.5, 0.5}, p), p2(nba, w.ws, Point{0.5, 0.5}, p);
   ASSERT_EQ(p1.solve(Termination{4000}), PlanStatus::kExact);
   ASSERT_EQ(p2.solve(Termination{4000}), PlanStatus::kExact);
   EXPECT_EQ(p1.best().cost, p2.best().cost);
@@ -106,12 +106,12 @@ TEST(TlRrtStar, DeterministicForASeedAndAnytime) {
 TEST(TlRrtStar, InfeasibleWhenAPropositionHoldsNowhere) {
   World w;
   Formula f = Formula::F(w.d);
-  TlRrtStar planner(automata::translate(f), w.ws, Point2{0.5, 0.5});
+  TlRrtStar planner(automata::translate(f), w.ws, Point{0.5, 0.5});
   EXPECT_EQ(planner.solve(Termination{100}), PlanStatus::kInfeasible);
   EXPECT_NE(planner.explain().find("d"), std::string::npos) << planner.explain();
   // Unsatisfiable formula: no accepting cycle at all.
   TlRrtStar p2(automata::translate(Formula::And(Formula::G(w.a), Formula::F(Formula::Not(w.a)))),
-               w.ws, Point2{1.5, 1.5});
+               w.ws, Point{1.5, 1.5});
   EXPECT_EQ(p2.solve(Termination{100}), PlanStatus::kInfeasible);
 }
 
@@ -119,7 +119,7 @@ TEST(TlRrtStar, StayingPutIsALegalSuffix) {
   World w;
   Formula f = Formula::F(Formula::G(w.a));
   automata::Nba nba = automata::translate(f);
-  TlRrtStar planner(nba, w.ws, Point2{0.5, 0.5});
+  TlRrtStar planner(nba, w.ws, Point{0.5, 0.5});
   ASSERT_EQ(planner.solve(Termination{3000}), PlanStatus::kExact);
   expect_valid_lasso(planner.best(), w.ws, f);
   EXPECT_LT(planner.best().suffix_cost, 1.0);

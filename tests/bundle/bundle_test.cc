@@ -1,0 +1,77 @@
+#include "compiler/bundle/bundle.h"
+
+#include <gtest/gtest.h>
+
+namespace vrpc::bundle {
+namespace {
+
+Bundle sample() {
+  Bundle b;
+  b.generator = "vrpc test";
+  b.spec = {"specs/x.mission", std::string(64, 'a')};
+  b.spec_text = "task G F a\n";
+  b.map = {"maps/x.yaml", std::string(64, 'b')};
+  b.task = "GFa";
+  b.propositions = {{"a", "region", "", ""}, {"doctor^{B | C}", "object", "doctor", "B | C"}};
+  b.nba_hoa = "HOA: v1\n--BODY--\n--END--\n";
+  b.lasso.prefix = {{{0, 0}, 1}, {{1, 2}, 0}};
+  b.lasso.suffix = {{{1, 2}, 0}, {{2, 2}, 1}};
+  b.lasso.prefix_cost = 2.236;
+  b.lasso.suffix_cost = 2;
+  b.lasso.cost = 4.236;
+  Subgoal g;
+  g.index = 0;
+  g.phase = "prefix";
+  g.from = 1;
+  g.to = 0;
+  g.edges = {{1, 0}};
+  g.guard = "a";
+  g.targets = {{"region", "a", "", {1, 2}}};
+  g.avoid = {"c"};
+  g.start = {0, 0};
+  g.locate = {1, 2};
+  g.path = {{0, 0}, {1, 2}};
+  b.subgoals = {g};
+  b.planner.status = "exact";
+  b.planner.params = {{"beta", 1}, {"seed", 3}};
+  b.planner.stats = {{"iterations", 100}};
+  b.planner.history = {{10, 0.01, 5}, {50, 0.02, 4.236}};
+  return b;
+}
+
+BundleRead read(const std::string& text) {
+  return parse_bundle(std::make_shared<const SourceFile>("b.json", text));
+}
+
+TEST(Bundle, RoundTripsThroughJson) {
+  Bundle b = sample();
+  std::string j = to_json(b);
+  BundleRead r = read(j);
+  ASSERT_TRUE(r.bundle) << render_to_string(r.diags);
+  EXPECT_EQ(to_json(*r.bundle), j);
+  EXPECT_EQ(r.bundle->subgoals[0].targets[0].name, "a");
+  EXPECT_EQ(r.bundle->propositions[1].binding, "B | C");
+}
+
+TEST(Bundle, RejectsOtherFormatsVersionsAndBadFields) {
+  std::string j = to_json(sample());
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = j;
+    s.replace(s.find(from), from.size(), to);
+    return render_to_string(read(s).diags);
+  };
+  EXPECT_NE(with("\"vrpc-bundle\"", "\"other\"").find("'format' is 'other', expected 'vrpc-bundle'"),
+            std::string::npos);
+  EXPECT_NE(with("\"version\": 1", "\"version\": 7").find("this vrpc reads version 1"),
+            std::string::npos);
+  EXPECT_NE(with("\"task\": \"GFa\"", "\"task\": 3").find("'task' must be a string"),
+            std::string::npos);
+  EXPECT_NE(with("\"locate\": [", "\"locat\": [").find("'subgoals[0].locate' is missing"),
+            std::string::npos);
+  std::string broken = render_to_string(read("{\n  \"format\": \n").diags);
+  EXPECT_NE(broken.find("b.json:"), std::string::npos);
+  EXPECT_NE(broken.find("not valid JSON"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace vrpc::bundle
