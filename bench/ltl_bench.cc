@@ -248,8 +248,10 @@ int main(int argc, char** argv) {
     std::sort(sorted.begin(), sorted.end());
     double median = sorted.empty() ? 0 : sorted[sorted.size() / 2];
     double mx = sorted.empty() ? 0 : sorted.back();
-    bool met = st <= sps && mx < 1000 && median < 0.1;
-    std::string note = met ? "met" : "NOT met";
+    bool states_ok = st <= sps, max_ok = mx < 1000, median_ok = median < 0.1;
+    bool met = states_ok && max_ok && median_ok;
+    std::string note = std::string("states ") + (states_ok ? "met" : "NOT met") + ", max " +
+                       (max_ok ? "met" : "NOT met") + ", median " + (median_ok ? "met" : "NOT met");
     if (std::string(suite) == "robotics") {
       bool met70 = st70 <= sps70;
       note += " (all " + std::to_string(formulas.size()) + ": " + std::to_string(st) + " vs " +

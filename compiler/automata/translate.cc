@@ -174,6 +174,7 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
           (c.num_states() == b.num_states() && c.num_edges() < b.num_edges()))
         b = std::move(c);
       first = false;
+      if (b.num_states() <= t.num_states()) break;  // as small as the TGBA: good enough
     }
     // Large automata here are products of independent obligations (like
     // F a & F b & ...), already deterministic: the subset construction

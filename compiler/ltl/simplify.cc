@@ -265,6 +265,16 @@ F s_G(F x) {
         out.push_back(s_G(s_F(F::And(keep))));
         return s_and(std::move(out));
       }
+      // G F(a | X b) = G F(a | b): G F is insensitive to a shift.
+      if (x[0].kind() == Op::kOr) {
+        std::vector<F> kids;
+        bool any = false;
+        for (F k : x[0].children()) {
+          any = any || k.kind() == Op::kX;
+          kids.push_back(k.kind() == Op::kX ? k[0] : k);
+        }
+        if (any) return s_G(s_F(s_or(std::move(kids))));
+      }
       break;
     case Op::kAnd: {
       // G(a & u) = G a & u for universal u; G(a & e) = G a & G e for
