@@ -8,7 +8,7 @@ namespace vrpc::automata {
 
 Tgba direct_simulation(const Tgba& a) {
   const std::size_t n = a.num_states();
-  if (n == 0) return a;
+  if (n <= 1) return a;
   const unsigned k = a.num_sets;
   const int base = bdd_num_ap_vars();
   auto need_vars = [&](std::size_t count) {
@@ -37,9 +37,13 @@ Tgba direct_simulation(const Tgba& a) {
   for (;;) {
     need_vars(k + num_classes);
     std::vector<bdd> rel(num_classes, bddtrue);
-    for (std::size_t i = 0; i < num_classes; ++i)
+    std::vector<int> vars;
+    for (std::size_t i = 0; i < num_classes; ++i) {
+      vars.clear();
       for (std::size_t j = 0; j < num_classes; ++j)
-        if (sim[i][j]) rel[i] &= bdd_ithvar(class_var(j));
+        if (sim[i][j]) vars.push_back(class_var(j));
+      rel[i] = bdd_makeset(vars.data(), static_cast<int>(vars.size()));
+    }
     for (StateId s = 0; s < n; ++s) {
       bdd g = bddfalse;
       for (std::size_t i = 0; i < a.out[s].size(); ++i)

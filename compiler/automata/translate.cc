@@ -157,7 +157,7 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
     std::vector<unsigned> order;
     for (unsigned i = 0; i < t.num_sets; ++i) order.push_back(i);
     std::vector<std::vector<unsigned>> orders;
-    if (t.num_states() > 64) {
+    if (t.num_states() > 64 || t.num_states() == 1) {
       orders.push_back(order);
     } else if (t.num_sets <= 3 || (t.num_sets == 4 && t.num_states() <= 24)) {
       do orders.push_back(order);
