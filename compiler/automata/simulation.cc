@@ -1,5 +1,6 @@
 #include "compiler/automata/simulation.h"
 
+#include <algorithm>
 #include <unordered_map>
 
 #include "compiler/automata/bdd_dict.h"
@@ -13,7 +14,7 @@ Tgba direct_simulation(const Tgba& a) {
   const int base = bdd_num_ap_vars();
   auto need_vars = [&](std::size_t count) {
     int want = base + static_cast<int>(count);
-    if (want > bdd_varnum()) bdd_extvarnum(want - bdd_varnum());
+    if (want > bdd_varnum()) bdd_extvarnum(std::max(want - bdd_varnum(), bdd_varnum() / 2 + 16));
   };
   auto mark_var = [&](unsigned j) { return base + static_cast<int>(j); };
   auto class_var = [&](std::size_t c) { return base + static_cast<int>(k + c); };

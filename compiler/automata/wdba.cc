@@ -216,7 +216,7 @@ std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states) {
   }
   for (;;) {
     int want = base + static_cast<int>(num) + 1;
-    if (want > bdd_varnum()) bdd_extvarnum(want - bdd_varnum());
+    if (want > bdd_varnum()) bdd_extvarnum(std::max(want - bdd_varnum(), bdd_varnum() / 2 + 16));
     std::unordered_map<int, std::size_t> of_sig;
     std::vector<std::size_t> ncls(n, 0);
     std::vector<bdd> keep;  // holds the signatures alive
