@@ -19,7 +19,7 @@ struct CompileCliOptions {
   std::string spec;
   std::string map;
   std::string output;
-  double seed = 1;
+  std::uint64_t seed = 1;
   double time_limit = 10;
   std::uint64_t iterations = 30000;
   std::vector<std::string> params;
@@ -32,7 +32,7 @@ int run_compile(const CompileCliOptions& o, const GlobalOptions& g) {
   opts.map_path = o.map;
   opts.generator = "vrpc 0.1.0";
   try {
-    planner::set_param(opts.params, "seed", o.seed);
+    planner::set_param(opts.params, "seed", static_cast<double>(o.seed));
     for (const std::string& p : o.params) planner::set_param(opts.params, p);
   } catch (const std::invalid_argument& e) {
     print_error(e.what());

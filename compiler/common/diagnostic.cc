@@ -119,6 +119,8 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;
   std::size_t best_d = SIZE_MAX;
+  // One- and two-letter words (region `E`) have too many neighbours to guess.
+  if (word.size() < 3) return best;
   std::size_t limit = std::min<std::size_t>(2, std::max<std::size_t>(1, word.size() / 2));
   for (const std::string& c : candidates) {
     std::size_t d = edit_distance(word, c);

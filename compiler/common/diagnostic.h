@@ -66,7 +66,8 @@ std::string render_to_string(const Diagnostics& ds, const RenderOptions& opts = 
 /// Levenshtein distance, for "did you mean" suggestions.
 std::size_t edit_distance(const std::string& a, const std::string& b);
 /// The candidate closest to `word` within a distance that makes sense for
-/// its length (at most 2, and under half its length), or "" if none.
+/// its length (at most 2, and under half its length), or "" if none or if
+/// the word has fewer than 3 characters.
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace vrpc

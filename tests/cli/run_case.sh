@@ -9,7 +9,7 @@ out=$(mktemp); err=$(mktemp)
 trap 'rm -f "$out" "$err"' EXIT
 eval "\"$vrpc\" $args" >"$out" 2>"$err" </dev/null
 code=$?
-mask() { sed -E 's/[0-9]+(\.[0-9]+)?(e-?[0-9]+)? (ms|us)\b/N \3/g' "$1"; }
+mask() { sed -E 's/[0-9]+(\.[0-9]+)?(e-?[0-9]+)? (ms|us|s)\b/N \3/g' "$1"; }
 if [ $update = 1 ]; then
   echo "$code" > "$dir/exit"; mask "$out" > "$dir/stdout"; mask "$err" > "$dir/stderr"
   echo "updated $dir (exit $code)"; exit 0
