@@ -57,7 +57,9 @@ CompileResult compile(const CompileOptions& opts, const Progress& progress) {
                     "the mission names no map; add a line 'map \"path.yaml\"' or pass --map");
       return r;
     }
-    map_path = (std::filesystem::path(opts.spec_path).parent_path() / *mission.map).string();
+    map_path = (std::filesystem::path(opts.spec_path).parent_path() / *mission.map)
+                   .lexically_normal()
+                   .string();
   }
   std::shared_ptr<const SourceFile> map_src;
   try {

@@ -75,3 +75,46 @@ TEST(Bundle, RejectsOtherFormatsVersionsAndBadFields) {
 
 }  // namespace
 }  // namespace vrpc::bundle
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+namespace vrpc::bundle {
+namespace {
+
+/// Every `required` list of the committed JSON Schema is satisfied by what
+/// the writer emits (object by object), and enums hold: schema and writer
+/// cannot drift apart silently.
+void check_required(const nlohmann::json& schema, const nlohmann::json& value,
+                    const nlohmann::json& root, const std::string& path) {
+  const nlohmann::json* s = &schema;
+  if (s->contains("$ref")) {
+    std::string ref = (*s)["$ref"].get<std::string>();  // "#/$defs/name"
+    s = &root["$defs"][ref.substr(ref.rfind('/') + 1)];
+  }
+  if (s->contains("const")) EXPECT_EQ(value, (*s)["const"]) << path;
+  if (s->contains("enum")) {
+    bool found = false;
+    for (const auto& e : (*s)["enum"]) found = found || e == value;
+    EXPECT_TRUE(found) << path << " = " << value;
+  }
+  if (s->contains("required"))
+    for (const auto& k : (*s)["required"]) EXPECT_TRUE(value.contains(k.get<std::string>())) << path << "." << k;
+  if (s->contains("properties") && value.is_object())
+    for (auto it = (*s)["properties"].begin(); it != (*s)["properties"].end(); ++it)
+      if (value.contains(it.key())) check_required(*it, value[it.key()], root, path + "." + it.key());
+  if (s->contains("items") && value.is_array() && (*s)["items"].is_object())
+    for (std::size_t i = 0; i < value.size(); ++i)
+      check_required((*s)["items"], value[i], root, path + "[" + std::to_string(i) + "]");
+}
+
+TEST(Bundle, WriterFollowsTheCommittedSchema) {
+  std::ifstream in(std::string(VRPC_SOURCE_DIR) + "/docs/bundle.schema.json");
+  ASSERT_TRUE(in) << "docs/bundle.schema.json";
+  nlohmann::json schema = nlohmann::json::parse(in);
+  nlohmann::json written = nlohmann::json::parse(to_json(sample()));
+  check_required(schema, written, schema, "bundle");
+}
+
+}  // namespace
+}  // namespace vrpc::bundle
