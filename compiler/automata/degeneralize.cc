@@ -5,7 +5,10 @@
 
 namespace vrpc::automata {
 
-Nba degeneralize(const Tgba& a) {
+Nba degeneralize(const Tgba& a, const std::vector<unsigned>& order_in) {
+  std::vector<unsigned> order = order_in;
+  if (order.empty())
+    for (unsigned i = 0; i < a.num_sets; ++i) order.push_back(i);
   Nba r;
   r.aps = a.aps;
   const unsigned k = a.num_sets;
@@ -53,7 +56,7 @@ Nba degeneralize(const Tgba& a) {
         next = entry_level(e.dst);
       } else {
         next = lvl == k ? 0 : lvl;
-        while (next < k && (e.acc >> next & 1)) ++next;
+        while (next < k && (e.acc >> order[next] & 1)) ++next;
       }
       r.add_edge(s, get(e.dst, next), e.guard);
     }

@@ -4,6 +4,8 @@
 // translation", SPIN 2013, and Spot's `degeneralize()`.
 #pragma once
 
+#include <vector>
+
 #include "compiler/automata/nba.h"
 #include "compiler/automata/tgba.h"
 
@@ -16,6 +18,8 @@ namespace vrpc::automata {
 /// carries ("skip levels"); entering an SCC reuses the level a state already
 /// has ("level cache"), or the accepting level when it has none; states of
 /// non-accepting SCCs get one copy.
-Nba degeneralize(const Tgba& a);
+/// `order` lists the acceptance sets in the order the levels wait for them
+/// (empty: 0, 1, ..., num_sets-1); the order changes the size of the result.
+Nba degeneralize(const Tgba& a, const std::vector<unsigned>& order = {});
 
 }  // namespace vrpc::automata
