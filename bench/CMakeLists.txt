@@ -8,3 +8,9 @@ if(TARGET vrpc_spec AND EXISTS ${PROJECT_SOURCE_DIR}/compiler/spec/parse.h)
 endif()
 target_compile_definitions(bench_ltl PRIVATE
                            VRPC_LTL_BENCH_DIR="${PROJECT_SOURCE_DIR}/../shared/bench/ltl")
+
+# bench_planner: TL-RRT* against the grid-roadmap reference optimum on the
+# paper's maps (see bench/planner_bench.cc).
+add_executable(bench_planner planner_bench.cc)
+target_link_libraries(bench_planner PRIVATE vrpc_planner vrpc_spec vrpc_world)
+target_compile_definitions(bench_planner PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
