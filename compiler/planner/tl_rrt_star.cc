@@ -498,15 +498,42 @@ struct TlRrtStar::Impl {
     StateId qbest = 0;
     int dbest = kUnreachable;
     for (StateId q = 0; q < view.num_states(); ++q)
-      if (!prefix->nodes_in(q).empty() && view.distance_to_acceptance(q) < dbest)
-        dbest = view.distance_to_acceptance(q), qbest = q;
+      if (!prefix->nodes_in(q).empty() && view.bias_to_acceptance(q) < dbest)
+        dbest = view.bias_to_acceptance(q), qbest = q;
+    // Which NBA edges out of the best state reached would make progress, and
+    // whether their propositions can be reached at all from the start.
+    auto edges_text = [&](StateId q) {
+      std::string out;
+      for (const NbaView::Edge& e : view.out(q)) {
+        if (e.dst == q || !e.likely) continue;
+        if (view.bias_to_acceptance(e.dst) >= view.bias_to_acceptance(q)) continue;
+        for (const automata::Cube& c : e.guard.cubes) {
+          std::string lits, unreachable;
+          for (std::size_t i = 0; i < ws.props().size(); ++i) {
+            bool pos = (c.pos >> i) & 1, neg = (c.neg >> i) & 1;
+            if (!pos && !neg) continue;
+            lits += (lits.empty() ? "" : " & ") + std::string(neg ? "!" : "") + ltl::to_string(ws.props()[i]);
+            if (pos && !std::isfinite(guide->distance_to(i, start)))
+              unreachable += (unreachable.empty() ? "" : ", ") + ltl::to_string(ws.props()[i]);
+          }
+          out += "\n  NBA edge " + std::to_string(q) + " -> " + std::to_string(e.dst) + " needs " +
+                 (lits.empty() ? std::string("1") : lits);
+          if (!unreachable.empty())
+            out += " (" + unreachable + ": no reachable instance or region from the start)";
+        }
+      }
+      return out;
+    };
     if (goals.empty()) {
-      ss << "no accepting state reached: the prefix tree got to NBA state " << qbest << " ("
-         << dbest << " edge(s) from acceptance)";
+      ss << "no accepting state reached in " << stats.iterations
+         << " iterations: the prefix got to NBA state " << qbest << " (" << dbest
+         << " edge(s) from acceptance)" << edges_text(qbest);
     } else {
-      ss << "accepting states reached, but no suffix cycle closed back to them";
+      ss << "accepting states reached, but no suffix cycle closed back to them in "
+         << stats.iterations << " iterations";
     }
-    ss << "; try more iterations or time";
+    ss << "\n";
+    ss << "  try more iterations (--iterations) or time (--time-limit)";
     return ss.str();
   }
 
