@@ -97,7 +97,8 @@ ltl::Formula drop_trivial_children(ltl::Formula g, const TranslateOptions& opts)
   bool changed = false;
   std::vector<ltl::Formula> kids;
   for (ltl::Formula k : g.children()) {
-    if (!k.is_boolean() && k.is_syntactic_obligation() && k.length() <= 40) {
+    if (!k.is_boolean() && k.is_syntactic_obligation() && !k.is_syntactic_safety() &&
+        !k.is_syntactic_guarantee() && k.length() <= 40) {
       Nba a = translate_impl(k, opts, true, false);
       if (a.num_edges() == 0) {
         k = ltl::Formula::ff();
