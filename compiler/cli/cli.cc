@@ -6,6 +6,7 @@
 
 #include "compiler/common/atomic_write.h"
 #include "compiler/ltl/formula.h"
+#include "compiler/pipeline/load.h"
 
 namespace vrpc::cli {
 
@@ -24,7 +25,7 @@ void print_diagnostics(const Diagnostics& ds, const GlobalOptions& g) {
 void print_error(const std::string& message) { std::cerr << "vrpc: error: " << message << '\n'; }
 
 std::optional<TaskInput> load_task(const std::string& file, const std::string& formula,
-                                   const GlobalOptions& g) {
+                                   const GlobalOptions& g, bool use_map) {
   if (file.empty() == formula.empty()) {
     print_error(file.empty() ? "give a mission file or --formula 'φ'"
                              : "give either a mission file or --formula, not both");
@@ -46,17 +47,14 @@ std::optional<TaskInput> load_task(const std::string& file, const std::string& f
     return in;
   }
   in.display = file;
-  try {
-    in.source = SourceFile::read(file);
-  } catch (const std::exception& e) {
-    print_error(e.what());
-    return std::nullopt;
-  }
-  spec::MissionParse p = spec::parse_mission(in.source);
-  print_diagnostics(p.diags, g);
-  if (p.diags.has_errors() || !p.mission) return std::nullopt;
-  in.task = p.mission->task;
-  in.conjuncts = p.mission->conjuncts;
+  Diagnostics diags;
+  std::optional<pipeline::LoadedMission> lm = pipeline::load_mission(
+      file, "", use_map ? pipeline::MapUse::kIfNamed : pipeline::MapUse::kNone, diags);
+  print_diagnostics(diags, g);
+  if (!lm) return std::nullopt;
+  in.source = lm->spec;
+  in.task = lm->mission.task;
+  in.conjuncts = lm->mission.conjuncts;
   return in;
 }
 

@@ -52,9 +52,10 @@ struct TaskInput {
 };
 
 /// Loads a task from a mission file or a formula string (exactly one must be
-/// given). Prints diagnostics; returns nullopt on errors.
+/// given). A mission that names a map has its names resolved against it
+/// unless `use_map` is false. Prints diagnostics; returns nullopt on errors.
 std::optional<TaskInput> load_task(const std::string& file, const std::string& formula,
-                                   const GlobalOptions& g);
+                                   const GlobalOptions& g, bool use_map = true);
 
 /// Writes `text` to `path` atomically, or to stdout when path is "" or "-".
 /// Returns false (after printing an error) on failure.

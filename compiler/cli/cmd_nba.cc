@@ -14,6 +14,8 @@ namespace {
 struct NbaOptions {
   std::string file;
   std::string formula;
+  bool no_map = false;
+  std::string hoa;
   std::string format = "text";
   std::string output;
   bool no_simplify = false;
@@ -21,13 +23,34 @@ struct NbaOptions {
 };
 
 int run_nba(const NbaOptions& o, const GlobalOptions& g) {
-  std::optional<TaskInput> in = load_task(o.file, o.formula, g);
-  if (!in) return kError;
-  automata::TranslateOptions topts;
-  topts.simplify = !o.no_simplify;
-  topts.reduce = !o.no_reduce;
-  automata::Nba nba = automata::translate(in->task, topts);
-  const std::string name = ltl::to_string(in->task);
+  automata::Nba nba;
+  std::string name;
+  if (!o.hoa.empty()) {  // an automaton from another tool (or ours), converted
+    if (!o.file.empty() || !o.formula.empty()) {
+      print_error("give one of a mission file, --formula or --hoa");
+      return kError;
+    }
+    std::shared_ptr<const SourceFile> src;
+    try {
+      src = SourceFile::read(o.hoa);
+    } catch (const std::exception& e) {
+      print_error(e.what());
+      return kError;
+    }
+    automata::HoaParse p = automata::parse_hoa(src);
+    print_diagnostics(p.diags, g);
+    if (!p.nba) return kError;
+    nba = std::move(*p.nba);
+    name = o.hoa;
+  } else {
+    std::optional<TaskInput> in = load_task(o.file, o.formula, g, !o.no_map);
+    if (!in) return kError;
+    automata::TranslateOptions topts;
+    topts.simplify = !o.no_simplify;
+    topts.reduce = !o.no_reduce;
+    nba = automata::translate(in->task, topts);
+    name = ltl::to_string(in->task);
+  }
   std::string text;
   if (o.format == "hoa")
     text = automata::to_hoa(nba, name);
@@ -44,6 +67,9 @@ Action register_nba(CLI::App& app, const GlobalOptions& g) {
   auto o = std::make_shared<NbaOptions>();
   app.add_option("file", o->file, "Mission file (.mission)");
   app.add_option("-f,--formula", o->formula, "An LTL formula instead of a file");
+  app.add_flag("--no-map", o->no_map,
+               "Do not resolve names against the mission's map (names stay free propositions)");
+  app.add_option("--hoa", o->hoa, "Read an automaton (HOA v1, Büchi) instead of translating");
   app.add_option("--format", o->format, "Output format")
       ->check(CLI::IsMember({"text", "dot", "hoa"}))
       ->capture_default_str();

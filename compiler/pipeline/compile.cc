@@ -1,7 +1,8 @@
 #include "compiler/pipeline/compile.h"
 
+#include "compiler/pipeline/load.h"
+
 #include <cmath>
-#include <filesystem>
 
 #include "compiler/automata/emptiness.h"
 #include "compiler/automata/hoa.h"
@@ -11,10 +12,6 @@
 #include "compiler/planner/decompose.h"
 #include "compiler/planner/nba_view.h"
 #include "compiler/planner/world_workspace.h"
-#include "compiler/spec/parse.h"
-#include "compiler/spec/resolve.h"
-#include "compiler/world/map_loader.h"
-#include "compiler/world/world.h"
 
 namespace vrpc::pipeline {
 
@@ -36,53 +33,15 @@ bundle::XY xy(planner::Point p) { return {p.x, p.y}; }
 
 CompileResult compile(const CompileOptions& opts, const Progress& progress) {
   CompileResult r;
-  // parse
-  std::shared_ptr<const SourceFile> spec_src;
-  try {
-    spec_src = SourceFile::read(opts.spec_path);
-  } catch (const std::exception& e) {
-    r.diags.error(nullptr, {}, e.what());
-    return r;
-  }
-  spec::MissionParse mp = spec::parse_mission(spec_src);
-  r.diags.append(mp.diags);
-  if (!mp.mission) return r;
-  const spec::Mission& mission = *mp.mission;
-
-  // map
-  std::string map_path = opts.map_path;
-  if (map_path.empty()) {
-    if (!mission.map) {
-      r.diags.error(spec_src, Span{0, 0},
-                    "the mission names no map; add a line 'map \"path.yaml\"' or pass --map");
-      return r;
-    }
-    map_path = (std::filesystem::path(opts.spec_path).parent_path() / *mission.map)
-                   .lexically_normal()
-                   .string();
-  }
-  std::shared_ptr<const SourceFile> map_src;
-  try {
-    map_src = SourceFile::read(map_path);
-  } catch (const std::exception& e) {
-    if (opts.map_path.empty() && mission.map)
-      r.diags.error(spec_src, mission.map_span, std::string(e.what()) + " (the mission's map)");
-    else
-      r.diags.error(nullptr, {}, e.what());
-    return r;
-  }
-  world::MapParse loaded = world::load_map(map_src);
-  r.diags.append(loaded.diags);
-  if (!loaded.map) return r;
-  world::World world(std::move(*loaded.map));
-
-  // resolve
-  spec::NameTable names;
-  names.regions = world.names().regions;
-  for (const world::ObjectClassInfo& c : world.names().classes)
-    names.classes.emplace_back(c.name, c.instances);
-  r.diags.append(spec::resolve_names(mission, names));
-  if (r.diags.has_errors()) return r;
+  // parse, load the map, resolve
+  std::optional<LoadedMission> lm =
+      load_mission(opts.spec_path, opts.map_path, MapUse::kRequired, r.diags);
+  if (!lm) return r;
+  const spec::Mission& mission = lm->mission;
+  const std::shared_ptr<const SourceFile>& spec_src = lm->spec;
+  const std::shared_ptr<const SourceFile>& map_src = lm->map_src;
+  const std::string& map_path = lm->map_path;
+  const world::World& world = *lm->world;
 
   // translate
   automata::Nba nba = automata::translate(mission.task);
