@@ -207,7 +207,7 @@ Formula leaf(Op op) { return Factory::get().intern(op, {}, nullptr); }
 /// Canonical name of a bound object: `cls^{binding}` with the binding
 /// printed in Spot syntax (Boolean formulas only).
 std::string bound_name(std::string_view cls, Formula b) {
-  return std::string(cls) + "^{" + to_string(b) + "}";
+  return std::string(cls) + "^{" + binding_to_string(b) + "}";
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 #include "compiler/ltl/print.h"
 
+#include <algorithm>
 #include <cctype>
+#include <vector>
 
 namespace vrpc::ltl {
 
@@ -148,7 +150,34 @@ void print(std::string& out, Formula f, Syntax s, int ctx) {
   }
 }
 
+/// A Boolean binding printed with the operands of `&`, `|`, `xor` and `<->`
+/// sorted by their text, so a proposition's name does not depend on the
+/// order in which formulas were created.
+std::string canonical_boolean(Formula f, Syntax s, bool nested) {
+  switch (f.kind()) {
+    case Op::kAp:
+    case Op::kTrue:
+    case Op::kFalse: return to_string(f, s);
+    case Op::kNot: return std::string(symbol(Op::kNot, s)) + canonical_boolean(f[0], s, true);
+    default: break;
+  }
+  std::vector<std::string> parts;
+  for (std::size_t i = 0; i < f.size(); ++i) parts.push_back(canonical_boolean(f[i], s, true));
+  if (f.kind() != Op::kImplies) std::sort(parts.begin(), parts.end());
+  std::string out;
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (i) out += std::string(" ") + symbol(f.kind(), s) + " ";
+    out += parts[i];
+  }
+  if (!nested) return out;
+  return s == Syntax::kLatex ? "\\left(" + out + "\\right)" : "(" + out + ")";
+}
+
 }  // namespace
+
+std::string binding_to_string(Formula binding, Syntax syntax) {
+  return canonical_boolean(binding, syntax, false);
+}
 
 bool is_bare_ap_name(const std::string& name) {
   if (name.empty() || is_keyword(name)) return false;
@@ -168,7 +197,7 @@ bool is_bare_ap_name(const std::string& name) {
 std::string ap_to_string(const Proposition& p, Syntax syntax) {
   if (p.is_bound_object()) {
     std::string cls = syntax == Syntax::kLatex ? latex_ap(p.object_class) : p.object_class;
-    return cls + "^{" + to_string(p.binding, syntax) + "}";
+    return cls + "^{" + binding_to_string(p.binding, syntax) + "}";
   }
   if (syntax == Syntax::kLatex) return latex_ap(p.name);
   if (is_bare_ap_name(p.name)) return p.name;

@@ -24,6 +24,11 @@ std::string to_string(Formula f, Syntax syntax = Syntax::kSpot);
 /// re-lex as itself (a keyword, `Fa`, a name with spaces).
 std::string ap_to_string(const Proposition& p, Syntax syntax = Syntax::kSpot);
 
+/// A Boolean binding in canonical form: commutative operands sorted by their
+/// text (`B | C` however the formula was built), binary operands of binary
+/// operators parenthesized. Used for the names of bound propositions.
+std::string binding_to_string(Formula binding, Syntax syntax = Syntax::kSpot);
+
 /// True if `name` is printed bare in Spot syntax (no quotes needed).
 bool is_bare_ap_name(const std::string& name);
 

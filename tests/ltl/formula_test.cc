@@ -79,16 +79,20 @@ TEST(Formula, AtomicPropositionsInFirstOccurrenceOrder) {
   EXPECT_EQ(m, F::U(c, b));
 }
 
+// The print tests use propositions no other test creates, so the order of
+// &/| children (creation ids) is the same whether a test runs alone (as
+// ctest runs them) or after the others.
 TEST(Print, SpotSyntaxWithMinimalParentheses) {
-  F a = F::ap("a"), b = F::ap("b"), c = F::ap("c");
-  EXPECT_EQ(to_string(F::G(F::F(a))), "GFa");
-  EXPECT_EQ(to_string(F::Equiv(a, F::Implies(b, c))), "a <-> (b -> c)");
-  EXPECT_EQ(to_string(F::Or(a, F::Xor(b, c))), "a | (b xor c)");
-  EXPECT_EQ(to_string(F::U(a, F::U(b, c))), "a U (b U c)");
-  EXPECT_EQ(to_string(F::And(F::Or(a, b), c)), "c & (a | b)");  // children by id
-  EXPECT_EQ(to_string(F::And({F::G(F::F(a)), F::G(F::F(b)), c})), "GFa & c & GFb");
-  EXPECT_EQ(to_string(F::G(F::Implies(a, F::F(b)))), "G(a -> Fb)");
-  EXPECT_EQ(to_string(F::Not(F::U(a, b))), "!(a U b)");
+  F a = F::ap("pa"), b = F::ap("pb"), c = F::ap("pc");
+  EXPECT_EQ(to_string(F::G(F::F(a))), "GFpa");
+  EXPECT_EQ(to_string(F::Equiv(a, F::Implies(b, c))), "pa <-> (pb -> pc)");
+  EXPECT_EQ(to_string(F::Or(a, F::Xor(b, c))), "pa | (pb xor pc)");
+  EXPECT_EQ(to_string(F::U(a, F::U(b, c))), "pa U (pb U pc)");
+  EXPECT_EQ(to_string(F::And(F::Or(a, b), c)), "pc & (pa | pb)");  // children by id
+  F gfb = F::G(F::F(b));
+  EXPECT_EQ(to_string(F::And({F::G(F::F(a)), gfb, c})), "pc & GFpa & GFpb");
+  EXPECT_EQ(to_string(F::G(F::Implies(a, F::F(b)))), "G(pa -> Fpb)");
+  EXPECT_EQ(to_string(F::Not(F::U(a, b))), "!(pa U pb)");
   EXPECT_EQ(to_string(F::tt()), "1");
   EXPECT_EQ(to_string(F::F(F::ap("Abc"))), "F Abc");
   EXPECT_EQ(to_string(F::F(F::ap("Fa"))), "F\"Fa\"");
@@ -98,10 +102,11 @@ TEST(Print, SpotSyntaxWithMinimalParentheses) {
 }
 
 TEST(Print, UnicodeAndLatex) {
-  F a = F::ap("a"), b = F::ap("b");
-  EXPECT_EQ(to_string(F::And(F::G(F::F(a)), F::U(a, F::Not(b))), Syntax::kUnicode),
-            "□◇a ∧ (a 𝒰 ¬b)");
-  EXPECT_EQ(to_string(F::G(F::F(a)), Syntax::kLatex), "\\square \\lozenge \\mathit{a}");
+  F a = F::ap("ua"), b = F::ap("ub");
+  F gfa = F::G(F::F(a));
+  F u = F::U(a, F::Not(b));
+  EXPECT_EQ(to_string(F::And(gfa, u), Syntax::kUnicode), "□◇ua ∧ (ua 𝒰 ¬ub)");
+  EXPECT_EQ(to_string(gfa, Syntax::kLatex), "\\square \\lozenge \\mathit{ua}");
 }
 
 TEST(Print, BareNames) {
