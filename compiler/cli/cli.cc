@@ -24,8 +24,17 @@ void print_diagnostics(const Diagnostics& ds, const GlobalOptions& g) {
 
 void print_error(const std::string& message) { std::cerr << "vrpc: error: " << message << '\n'; }
 
-std::optional<TaskInput> load_task(const std::string& file, const std::string& formula,
-                                   const GlobalOptions& g, bool use_map) {
+void add_task_options(CLI::App& app, TaskSource& src) {
+  app.add_option("file", src.file, "Mission file (.mission)");
+  app.add_option("-f,--formula", src.formula, "An LTL formula instead of a file");
+  app.add_flag("--no-map", src.no_map,
+               "Do not resolve names against the mission's map (names stay free propositions)");
+}
+
+std::optional<TaskInput> load_task(const TaskSource& src, const GlobalOptions& g) {
+  const std::string& file = src.file;
+  const std::string& formula = src.formula;
+  const bool use_map = !src.no_map;
   if (file.empty() == formula.empty()) {
     print_error(file.empty() ? "give a mission file or --formula 'φ'"
                              : "give either a mission file or --formula, not both");

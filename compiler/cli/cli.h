@@ -51,11 +51,20 @@ struct TaskInput {
   std::shared_ptr<const SourceFile> source; ///< for diagnostics
 };
 
+/// Where a task comes from: a mission file or a formula (check, nba).
+struct TaskSource {
+  std::string file;     ///< mission file
+  std::string formula;  ///< or a formula
+  bool no_map = false;  ///< do not resolve names against the mission's map
+};
+
+/// Registers the `file`, `--formula` and `--no-map` options of a task source.
+void add_task_options(CLI::App& app, TaskSource& src);
+
 /// Loads a task from a mission file or a formula string (exactly one must be
 /// given). A mission that names a map has its names resolved against it
-/// unless `use_map` is false. Prints diagnostics; returns nullopt on errors.
-std::optional<TaskInput> load_task(const std::string& file, const std::string& formula,
-                                   const GlobalOptions& g, bool use_map = true);
+/// unless `src.no_map`. Prints diagnostics; returns nullopt on errors.
+std::optional<TaskInput> load_task(const TaskSource& src, const GlobalOptions& g);
 
 /// Writes `text` to `path` atomically, or to stdout when path is "" or "-".
 /// Returns false (after printing an error) on failure.

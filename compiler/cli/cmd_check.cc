@@ -12,9 +12,7 @@ namespace vrpc::cli {
 namespace {
 
 struct CheckOptions {
-  std::string file;
-  std::string formula;
-  bool no_map = false;
+  TaskSource task;
   std::string syntax = "spot";
 };
 
@@ -34,7 +32,7 @@ std::string props_of(const automata::Nba& nba, ltl::Syntax syn) {
 }
 
 int run_check(const CheckOptions& o, const GlobalOptions& g) {
-  std::optional<TaskInput> in = load_task(o.file, o.formula, g, !o.no_map);
+  std::optional<TaskInput> in = load_task(o.task, g);
   if (!in) return kError;
   const ltl::Syntax syn = parse_syntax(o.syntax);
   std::vector<ltl::Formula> cs;
@@ -97,10 +95,7 @@ int run_check(const CheckOptions& o, const GlobalOptions& g) {
 
 Action register_check(CLI::App& app, const GlobalOptions& g) {
   auto o = std::make_shared<CheckOptions>();
-  app.add_option("file", o->file, "Mission file (.mission)");
-  app.add_option("-f,--formula", o->formula, "An LTL formula instead of a file");
-  app.add_flag("--no-map", o->no_map,
-               "Do not resolve names against the mission's map (names stay free propositions)");
+  add_task_options(app, o->task);
   app.add_option("--syntax", o->syntax, "Notation of printed formulas")
       ->check(CLI::IsMember({"spot", "unicode", "latex"}))
       ->capture_default_str();

@@ -12,9 +12,7 @@ namespace vrpc::cli {
 namespace {
 
 struct NbaOptions {
-  std::string file;
-  std::string formula;
-  bool no_map = false;
+  TaskSource task;
   std::string hoa;
   std::string format = "text";
   std::string output;
@@ -26,7 +24,7 @@ int run_nba(const NbaOptions& o, const GlobalOptions& g) {
   automata::Nba nba;
   std::string name;
   if (!o.hoa.empty()) {  // an automaton from another tool (or ours), converted
-    if (!o.file.empty() || !o.formula.empty()) {
+    if (!o.task.file.empty() || !o.task.formula.empty()) {
       print_error("give one of a mission file, --formula or --hoa");
       return kError;
     }
@@ -43,7 +41,7 @@ int run_nba(const NbaOptions& o, const GlobalOptions& g) {
     nba = std::move(*p.nba);
     name = o.hoa;
   } else {
-    std::optional<TaskInput> in = load_task(o.file, o.formula, g, !o.no_map);
+    std::optional<TaskInput> in = load_task(o.task, g);
     if (!in) return kError;
     automata::TranslateOptions topts;
     topts.simplify = !o.no_simplify;
@@ -65,10 +63,7 @@ int run_nba(const NbaOptions& o, const GlobalOptions& g) {
 
 Action register_nba(CLI::App& app, const GlobalOptions& g) {
   auto o = std::make_shared<NbaOptions>();
-  app.add_option("file", o->file, "Mission file (.mission)");
-  app.add_option("-f,--formula", o->formula, "An LTL formula instead of a file");
-  app.add_flag("--no-map", o->no_map,
-               "Do not resolve names against the mission's map (names stay free propositions)");
+  add_task_options(app, o->task);
   app.add_option("--hoa", o->hoa, "Read an automaton (HOA v1, Büchi) instead of translating");
   app.add_option("--format", o->format, "Output format")
       ->check(CLI::IsMember({"text", "dot", "hoa"}))
