@@ -7,36 +7,60 @@
 
 namespace vrpc::automata {
 
-Tgba direct_simulation(const Tgba& a) {
-  const std::size_t n = a.num_states();
-  if (n <= 1) return a;
-  const unsigned k = a.num_sets;
+namespace {
+
+/// The greatest simulation of the states of a graph given by `succ` (per
+/// state, its edges): `cls[s]` is the class of s under mutual simulation
+/// and `sim[i][j]` says class j simulates class i. States with different
+/// `label` never simulate each other in the direction where the simulating
+/// state lacks a label bit (labels must be included).
+struct Simulation {
+  std::vector<std::size_t> cls;
+  std::vector<std::vector<bool>> sim;
+  std::size_t num_classes = 1;
+};
+
+Simulation compute_simulation(const std::vector<std::vector<TgbaEdge>>& succ, unsigned k,
+                              const std::vector<unsigned>& label, unsigned num_labels) {
+  const std::size_t n = succ.size();
   const int base = bdd_num_ap_vars();
   auto need_vars = [&](std::size_t count) {
     int want = base + static_cast<int>(count);
     if (want > bdd_varnum()) bdd_extvarnum(std::max(want - bdd_varnum(), bdd_varnum() / 2 + 16));
   };
   auto mark_var = [&](unsigned j) { return base + static_cast<int>(j); };
-  auto class_var = [&](std::size_t c) { return base + static_cast<int>(k + c); };
+  const unsigned fixed = k + num_labels;  // mark variables, then label variables
+  auto class_var = [&](std::size_t c) { return base + static_cast<int>(fixed + c); };
 
-  // Per edge, the part of its signature term not depending on classes.
-  need_vars(k);
+  // Per edge, the part of its signature term not depending on classes; a
+  // label bit b of s adds the term "label var b" alone, and edge terms
+  // require every label variable false.
+  need_vars(fixed);
+  bdd no_label = bddtrue;
+  for (unsigned b = 0; b < num_labels; ++b) no_label &= bdd_nithvar(mark_var(k + b));
   std::vector<std::vector<bdd>> edge_term(n);
-  for (StateId s = 0; s < n; ++s)
-    for (const TgbaEdge& e : a.out[s]) {
-      bdd t = e.guard;
+  std::vector<bdd> label_term(n, bddfalse);
+  for (StateId s = 0; s < n; ++s) {
+    for (const TgbaEdge& e : succ[s]) {
+      bdd t = e.guard & no_label;
       for (unsigned j = 0; j < k; ++j)
         if (!(e.acc >> j & 1)) t &= bdd_nithvar(mark_var(j));
       edge_term[s].push_back(t);
     }
+    if (!label.empty())
+      for (unsigned b = 0; b < num_labels; ++b)
+        if (label[s] >> b & 1) label_term[s] |= bdd_ithvar(mark_var(k + b));
+  }
 
-  std::vector<std::size_t> cls(n, 0);
-  std::size_t num_classes = 1;
-  // sim[i][j]: class j simulates class i.
-  std::vector<std::vector<bool>> sim(1, std::vector<bool>(1, true));
+  Simulation res;
+  std::vector<std::size_t>& cls = res.cls;
+  cls.assign(n, 0);
+  std::size_t& num_classes = res.num_classes;
+  std::vector<std::vector<bool>>& sim = res.sim;
+  sim.assign(1, std::vector<bool>(1, true));
   std::vector<bdd> sig(n);
   for (;;) {
-    need_vars(k + num_classes);
+    need_vars(fixed + num_classes);
     std::vector<bdd> rel(num_classes, bddtrue);
     std::vector<int> vars;
     for (std::size_t i = 0; i < num_classes; ++i) {
@@ -46,9 +70,9 @@ Tgba direct_simulation(const Tgba& a) {
       rel[i] = bdd_makeset(vars.data(), static_cast<int>(vars.size()));
     }
     for (StateId s = 0; s < n; ++s) {
-      bdd g = bddfalse;
-      for (std::size_t i = 0; i < a.out[s].size(); ++i)
-        g |= edge_term[s][i] & rel[cls[a.out[s][i].dst]];
+      bdd g = label_term[s];
+      for (std::size_t i = 0; i < succ[s].size(); ++i)
+        g |= edge_term[s][i] & rel[cls[succ[s][i].dst]];
       sig[s] = g;
     }
     std::unordered_map<int, std::size_t> class_of_sig;
@@ -78,6 +102,20 @@ Tgba direct_simulation(const Tgba& a) {
     if (stable) break;
   }
 
+  return res;
+}
+
+}  // namespace
+
+Tgba direct_simulation(const Tgba& a) {
+  const std::size_t n = a.num_states();
+  if (n <= 1) return a;
+  const unsigned k = a.num_sets;
+  Simulation simres = compute_simulation(a.out, k, {}, 0);
+  const std::vector<std::size_t>& cls = simres.cls;
+  const std::vector<std::vector<bool>>& sim = simres.sim;
+  const std::size_t num_classes = simres.num_classes;
+
   // Quotient: each class takes the edges of its first state.
   std::vector<StateId> rep(num_classes, UINT32_MAX);
   for (StateId s = 0; s < n; ++s)
@@ -102,6 +140,56 @@ Tgba direct_simulation(const Tgba& a) {
             (o.dst != e.dst && sim[e.dst][o.dst]) || (o.dst == e.dst && o.acc != e.acc);
         if (dominated) g -= o.guard;
       }
+      pruned.push_back(g);
+    }
+    for (std::size_t i = 0; i < edges.size(); ++i) edges[i].guard = pruned[i];
+    std::erase_if(edges, [](const TgbaEdge& e) { return e.guard == bddfalse; });
+  }
+  return r;
+}
+
+}  // namespace vrpc::automata
+
+namespace vrpc::automata {
+
+Tgba reverse_simulation(const Tgba& a, bool state_based) {
+  const std::size_t n = a.num_states();
+  if (n <= 1) return a;
+  const unsigned k = a.num_sets;
+  std::vector<std::vector<TgbaEdge>> pred(n);
+  std::vector<unsigned> label(n, 0);
+  label[a.initial] |= 1;
+  for (StateId s = 0; s < n; ++s)
+    for (const TgbaEdge& e : a.out[s]) {
+      pred[e.dst].push_back({s, e.guard, e.acc});
+      if (state_based && e.acc != 0) label[s] |= 2;
+    }
+  Simulation simres = compute_simulation(pred, k, label, state_based ? 2 : 1);
+  const std::vector<std::size_t>& cls = simres.cls;
+  const std::size_t num_classes = simres.num_classes;
+  if (num_classes == n) return a;
+
+  // Quotient: a class takes the edges of all its states (every run of the
+  // quotient is dominated, step by step, by a run of `a`).
+  std::vector<StateId> rep(num_classes, UINT32_MAX);
+  for (StateId s = 0; s < n; ++s)
+    if (rep[cls[s]] == UINT32_MAX) rep[cls[s]] = s;
+  Tgba r;
+  r.aps = a.aps;
+  r.num_sets = k;
+  r.out.resize(num_classes);
+  if (!a.names.empty())
+    for (std::size_t c = 0; c < num_classes; ++c) r.names.push_back(a.names[rep[c]]);
+  r.initial = static_cast<StateId>(cls[a.initial]);
+  for (StateId s = 0; s < n; ++s)
+    for (const TgbaEdge& e : a.out[s])
+      r.add_edge(static_cast<StateId>(cls[s]), static_cast<StateId>(cls[e.dst]), e.guard, e.acc);
+  for (auto& edges : r.out) {
+    std::vector<bdd> pruned;
+    for (const TgbaEdge& e : edges) {
+      bdd g = e.guard;
+      for (const TgbaEdge& o : edges)
+        if (&o != &e && o.dst == e.dst && (o.acc & e.acc) == e.acc && o.acc != e.acc) g -= o.guard;
       pruned.push_back(g);
     }
     for (std::size_t i = 0; i < edges.size(); ++i) edges[i].guard = pruned[i];

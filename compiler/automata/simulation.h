@@ -17,4 +17,14 @@ namespace vrpc::automata {
 /// computed by iterative signature refinement).
 Tgba direct_simulation(const Tgba& a);
 
+/// Quotients `a` by reverse-simulation (co-simulation) equivalence: t
+/// co-simulates s when s initial implies t initial and every edge into s is
+/// matched by an edge into t on the same letters, with a superset of the
+/// marks, from a state co-simulating the source. A class gets the edges of
+/// all its states; the result accepts the same language. With
+/// `state_based`, states whose outgoing edges carry marks (accepting states
+/// of a state-based automaton) only merge with each other, so the result
+/// stays state-based.
+Tgba reverse_simulation(const Tgba& a, bool state_based = false);
+
 }  // namespace vrpc::automata

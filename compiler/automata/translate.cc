@@ -54,6 +54,7 @@ Nba reduce_ba(const Nba& b) {
     restore_state_based(t);
     t = remerge(t);
     t = direct_simulation(t);
+    t = reverse_simulation(t, true);
     if (t.num_states() == before) break;
   }
   t = scc_filter(t);
@@ -145,7 +146,7 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
   Tgba t = ltl_to_tgba(g, opts.simplify);
   if (opts.reduce) {
     t = scc_filter(t);
-    if (t.num_states() > 1) t = scc_filter(direct_simulation(t));
+    if (t.num_states() > 1) t = scc_filter(reverse_simulation(direct_simulation(t)));
   } else {
     t = scc_filter(t);  // degeneralize needs marks confined to accepting SCCs
   }
