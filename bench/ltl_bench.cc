@@ -8,7 +8,10 @@
 // Usage: bench_ltl [DIR] [--per-formula] [--repeat N]
 //   DIR defaults to $VRPC_LTL_BENCH_DIR, else the compiled-in path.
 //   --per-formula lists every formula where we have more states than Spot -B,
-//   and every formula taking over 10 ms.
+//   and every formula taking over 10 ms; --list prints the states and
+//   edges of every formula.
+// bench_ltl --formula TEXT prints the simplified formula and the automaton
+// size of one formula (for investigating).
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -24,6 +27,7 @@
 #include "compiler/automata/translate.h"
 #include "compiler/ltl/formula.h"
 #include "compiler/ltl/print.h"
+#include "compiler/ltl/simplify.h"
 #ifdef VRPC_HAVE_SPEC_PARSE
 #include "compiler/spec/parse.h"
 #endif
@@ -189,13 +193,22 @@ std::map<std::string, std::vector<Ref>> read_reference(const std::string& path) 
 int main(int argc, char** argv) {
   std::string dir = VRPC_LTL_BENCH_DIR;
   if (const char* e = std::getenv("VRPC_LTL_BENCH_DIR")) dir = e;
-  bool per_formula = false;
+  bool per_formula = false, list_all = false;
   int repeat = 1;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--per-formula")
       per_formula = true;
-    else if (a == "--repeat" && i + 1 < argc)
+    else if (a == "--list")
+      list_all = true;
+    else if (a == "--formula" && i + 1 < argc) {
+      Formula f = parse(argv[++i]);
+      Formula g = vrpc::ltl::simplify(f);
+      vrpc::automata::Nba b = vrpc::automata::translate(f);
+      std::printf("%s\n%s\n%zu states %zu edges\n", vrpc::ltl::to_string(f).c_str(),
+                  vrpc::ltl::to_string(g).c_str(), b.num_states(), b.num_edges());
+      return 0;
+    } else if (a == "--repeat" && i + 1 < argc)
       repeat = std::max(1, std::atoi(argv[++i]));
     else
       dir = a;
@@ -239,6 +252,8 @@ int main(int argc, char** argv) {
         bigger.push_back(std::string(suite) + "[" + std::to_string(k) + "] slow " +
                          std::to_string(best) + " ms, " + std::to_string(s) +
                          " states: " + formulas[k]);
+      if (list_all)
+        std::printf("%s[%zu] %ld %ld\n", suite, k, static_cast<long>(s), static_cast<long>(e));
       if (per_formula && rf.spot_states >= 0 && s > rf.spot_states)
         bigger.push_back(std::string(suite) + "[" + std::to_string(k) + "] ours " +
                          std::to_string(s) + " spot " + std::to_string(rf.spot_states) + ": " +

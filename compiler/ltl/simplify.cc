@@ -567,6 +567,34 @@ F s_or(std::vector<F> kids) {
   };
   merge(xs, [](F x) { return F::X(x); });
   merge(gfs, [](F x) { return F::G(F::F(x)); });
+  bool fs_suspendable = true;
+  for (F x : fs) fs_suspendable = fs_suspendable && x.is_universal();
+  if (fs_suspendable && !xs.empty()) {
+    // X a | s = X(a | s) for suspendable s (s = X s), F s being
+    // suspendable too when s is universal.
+    std::vector<F> others, inside;
+    for (F x : fs) inside.push_back(F::F(x));
+    bool has_x = false;
+    for (F k : rest) {
+      if (k.kind() == Op::kX && !has_x) {
+        inside.push_back(k[0]);
+        has_x = true;
+      } else if (suspendable(k)) {
+        inside.push_back(k);
+      } else {
+        others.push_back(k);
+      }
+    }
+    // Only when the disjunction inside merges into one formula: else the
+    // X adds a state that splits into the same successors.
+    F merged = has_x && inside.size() >= 2 ? s_or(inside) : F::ff();
+    if (has_x && inside.size() >= 2 && merged.kind() != Op::kOr) {
+      others.push_back(F::X(merged));
+      rest = std::move(others);
+      fs.clear();
+      changed = true;
+    }
+  }
   {
     // F a | s = F(a | s) for suspendable s (s = F s), and a suspendable
     // conjunction with one F child, F b & s', counts as F(b & s'): the

@@ -96,3 +96,19 @@ TEST(Simplify, ResultIsNnfAndIdempotent) {
 
 }  // namespace
 }  // namespace vrpc::ltl
+
+namespace vrpc::ltl {
+namespace {
+
+TEST(Simplify, NextPulledOverSuspendableDisjunct) {
+  auto s2 = [](F f) { return to_string(simplify(f)); };
+  F a = F::ap("a"), b = F::ap("b");
+  // X X F a | F G b = X X F(a | G b): the disjunction merges under one F.
+  EXPECT_EQ(s2(F::Or(F::X(F::X(F::F(a))), F::F(F::G(b)))), "XXF(a | Gb)");
+  // X G a | G F b: the inner disjunction would not merge, so X stays inside.
+  EXPECT_EQ(s2(F::Or(F::X(F::G(a)), F::G(F::F(b)))),
+            to_string(F::Or(F::X(F::G(a)), F::G(F::F(b)))));
+}
+
+}  // namespace
+}  // namespace vrpc::ltl
