@@ -24,6 +24,8 @@
 #include <string_view>
 #include <vector>
 
+#include "compiler/automata/ltl_to_tgba.h"
+#include "compiler/automata/simulation.h"
 #include "compiler/automata/translate.h"
 #include "compiler/ltl/formula.h"
 #include "compiler/ltl/print.h"
@@ -207,6 +209,11 @@ int main(int argc, char** argv) {
       vrpc::automata::Nba b = vrpc::automata::translate(f);
       std::printf("%s\n%s\n%zu states %zu edges\n", vrpc::ltl::to_string(f).c_str(),
                   vrpc::ltl::to_string(g).c_str(), b.num_states(), b.num_edges());
+      using namespace vrpc::automata;
+      Tgba t = scc_filter(ltl_to_tgba(g));
+      std::printf("TGBA %zu states %u sets", t.num_states(), t.num_sets);
+      t = scc_filter(reverse_simulation(direct_simulation(t)));
+      std::printf(", after simulation %zu states\n", t.num_states());
       return 0;
     } else if (a == "--repeat" && i + 1 < argc)
       repeat = std::max(1, std::atoi(argv[++i]));

@@ -5,7 +5,47 @@
 
 namespace vrpc::automata {
 
-Nba degeneralize(const Tgba& a, const std::vector<unsigned>& order_in) {
+namespace {
+
+/// Per SCC, a set j implied by another set i (every edge of the SCC in i is
+/// also in j, so a run staying in the SCC that visits i infinitely often
+/// visits j too) is put on every edge of the SCC: the levels skip it.
+Tgba saturate_implied_sets(const Tgba& a, const SccInfo& info) {
+  Tgba r = a;
+  const unsigned k = a.num_sets;
+  const std::size_t n = a.num_states();
+  std::vector<std::vector<TgbaEdge*>> edges(info.count);
+  for (StateId s = 0; s < n; ++s)
+    for (TgbaEdge& e : r.out[s])
+      if (info.scc_of[s] >= 0 && info.scc_of[s] == info.scc_of[e.dst])
+        edges[info.scc_of[s]].push_back(&e);
+  for (const auto& es : edges) {
+    if (es.empty()) continue;
+    for (unsigned j = 0; j < k; ++j) {
+      const Marks bj = Marks{1} << j;
+      for (unsigned i = 0; i < k; ++i) {
+        if (i == j) continue;
+        const Marks bi = Marks{1} << i;
+        bool i_full = true, implied = true;
+        for (const TgbaEdge* e : es) {
+          i_full = i_full && (e->acc & bi);
+          if ((e->acc & bi) && !(e->acc & bj)) implied = false;
+        }
+        if (implied && !i_full) {
+          for (TgbaEdge* e : es) e->acc |= bj;
+          break;
+        }
+      }
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+Nba degeneralize(const Tgba& a_in, const std::vector<unsigned>& order_in) {
+  SccInfo info = compute_sccs(a_in);
+  const Tgba a = a_in.num_sets >= 2 ? saturate_implied_sets(a_in, info) : a_in;
   std::vector<unsigned> order = order_in;
   if (order.empty())
     for (unsigned i = 0; i < a.num_sets; ++i) order.push_back(i);
@@ -20,7 +60,6 @@ Nba degeneralize(const Tgba& a, const std::vector<unsigned>& order_in) {
     r.names = a.names;
     return r;
   }
-  SccInfo info = compute_sccs(a);
   const Marks all = a.all_sets();
   auto accepting_scc = [&](StateId s) {
     int c = info.scc_of[s];

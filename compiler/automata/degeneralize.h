@@ -17,7 +17,9 @@ namespace vrpc::automata {
 /// accepting SCC the level advances over every consecutive set an edge
 /// carries ("skip levels"); entering an SCC reuses the level a state already
 /// has ("level cache"), or the accepting level when it has none; states of
-/// non-accepting SCCs get one copy.
+/// non-accepting SCCs get one copy. Within an SCC, a set implied by another
+/// one (every edge of the SCC in the other is in it) is first put on all the
+/// SCC's edges, so the levels skip it.
 /// `order` lists the acceptance sets in the order the levels wait for them
 /// (empty: 0, 1, ..., num_sets-1); the order changes the size of the result.
 Nba degeneralize(const Tgba& a, const std::vector<unsigned>& order = {});

@@ -63,3 +63,26 @@ TEST(ReverseSimulation, InitialStateStaysAlone) {
 
 }  // namespace
 }  // namespace vrpc::automata
+
+#include "compiler/automata/degeneralize.h"
+
+namespace vrpc::automata {
+namespace {
+
+TEST(Degeneralize, ImpliedSetIsSkipped) {
+  ensure_bdd_init();
+  bdd a = bdd_of_ap(Formula::ap("a")), b = bdd_of_ap(Formula::ap("b"));
+  // One state: a in {0, 1}, b & !a in {0}, !a & !b in none. Set 1 implies
+  // set 0, so only set 1 needs a level: G F a in 2 states instead of 3.
+  Tgba t;
+  t.num_sets = 2;
+  t.add_state();
+  t.add_edge(0, 0, a, 3);
+  t.add_edge(0, 0, b & !a, 1);
+  t.add_edge(0, 0, !a & !b, 0);
+  Nba ba = degeneralize(t);
+  EXPECT_EQ(ba.num_states(), 2u);
+}
+
+}  // namespace
+}  // namespace vrpc::automata
