@@ -24,8 +24,10 @@
 #include <string_view>
 #include <vector>
 
+#include "compiler/automata/bdd_dict.h"
 #include "compiler/automata/ltl_to_tgba.h"
 #include "compiler/automata/simulation.h"
+#include "compiler/automata/text.h"
 #include "compiler/automata/translate.h"
 #include "compiler/ltl/formula.h"
 #include "compiler/ltl/print.h"
@@ -214,6 +216,13 @@ int main(int argc, char** argv) {
       std::printf("TGBA %zu states %u sets", t.num_states(), t.num_sets);
       t = scc_filter(reverse_simulation(direct_simulation(t)));
       std::printf(", after simulation %zu states\n", t.num_states());
+      if (std::getenv("BENCH_DUMP")) {
+        for (StateId q = 0; q < t.num_states(); ++q)
+          for (const TgbaEdge& e : t.out[q])
+            std::printf("  %u -> %u [%s] {%llx}\n", q, e.dst, bdd_to_string(e.guard).c_str(),
+                        static_cast<unsigned long long>(e.acc));
+        std::printf("%s", to_text(b).c_str());
+      }
       return 0;
     } else if (a == "--repeat" && i + 1 < argc)
       repeat = std::max(1, std::atoi(argv[++i]));

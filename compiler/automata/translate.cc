@@ -46,7 +46,9 @@ Tgba remerge(const Tgba& t) {
   return r;
 }
 
-Nba reduce_ba(const Nba& b) {
+/// SCC filtering and direct simulation, to a fixpoint (at most 3 rounds);
+/// with `reverse`, reverse simulation too.
+Nba reduce_ba(const Nba& b, bool reverse = true) {
   Tgba t = tgba_of_nba(b);
   for (int round = 0; round < 3; ++round) {
     std::size_t before = t.num_states();
@@ -54,7 +56,7 @@ Nba reduce_ba(const Nba& b) {
     restore_state_based(t);
     t = remerge(t);
     t = direct_simulation(t);
-    t = reverse_simulation(t, true);
+    if (reverse) t = reverse_simulation(t, true);
     if (t.num_states() == before) break;
   }
   t = scc_filter(t);
@@ -146,7 +148,7 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
   Tgba t = ltl_to_tgba(g, opts.simplify);
   if (opts.reduce) {
     t = scc_filter(t);
-    if (t.num_states() > 1) t = scc_filter(reverse_simulation(direct_simulation(t)));
+    if (t.num_states() > 1) t = scc_filter(direct_simulation(t));
   } else {
     t = scc_filter(t);  // degeneralize needs marks confined to accepting SCCs
   }
@@ -171,13 +173,15 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
     }
     bool first = true;
     for (const auto& o : orders) {
-      Nba c = reduce_ba(degeneralize(t, o));
+      Nba c = reduce_ba(degeneralize(t, o), false);
       if (first || c.num_states() < b.num_states() ||
           (c.num_states() == b.num_states() && c.num_edges() < b.num_edges()))
         b = std::move(c);
       first = false;
       if (b.num_states() <= t.num_states()) break;  // as small as the TGBA: good enough
     }
+    // Reverse simulation once, on the automaton kept.
+    if (b.num_states() > 1) b = reduce_ba(b);
     // Large automata here are products of independent obligations (like
     // F a & F b & ...), already deterministic: the subset construction
     // would only cost time.
