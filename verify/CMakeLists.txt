@@ -1,1 +1,2 @@
-vrpc_module(vrpc_verify vrpc_automata vrpc_ltl)
+# verify/: independent re-checks. Never links the planner it checks.
+vrpc_module(vrpc_verify vrpc_automata vrpc_ltl vrpc_spec vrpc_world vrpc_bundle)

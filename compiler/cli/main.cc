@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
       {"fmt", "Print a mission file in canonical form", register_fmt},
       {"compile", "Plan a mission on its map (TL-RRT*) and write the mission bundle",
        register_compile},
+      {"verify", "Re-check a mission bundle independently of the planner", register_verify},
   };
   std::vector<std::pair<CLI::App*, Action>> actions;
   for (const Sub& s : subs) {
