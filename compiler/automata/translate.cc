@@ -32,6 +32,23 @@ void restore_state_based(Tgba& t) {
   }
 }
 
+/// Whether the edges of each state that stay in its SCC all have the same
+/// marks.
+bool marks_agree_in_sccs(const Tgba& t) {
+  SccInfo info = compute_sccs(t);
+  for (StateId s = 0; s < t.num_states(); ++s) {
+    bool seen = false;
+    Marks m = 0;
+    for (const TgbaEdge& e : t.out[s]) {
+      if (info.scc_of[s] != info.scc_of[e.dst]) continue;
+      if (seen && e.acc != m) return false;
+      seen = true;
+      m = e.acc;
+    }
+  }
+  return true;
+}
+
 /// Merges edges that differ only by their marks where one set of marks
 /// contains the other (after restore_state_based all marks of a state agree).
 Tgba remerge(const Tgba& t) {
@@ -56,7 +73,19 @@ Nba reduce_ba(const Nba& b, bool reverse = true) {
     restore_state_based(t);
     t = remerge(t);
     t = direct_simulation(t);
-    if (reverse) t = reverse_simulation(t, true);
+    if (reverse) {
+      // As a TGBA first: the quotient is usable when, after SCC filtering,
+      // the edges of each state inside its SCC agree on their marks (the
+      // others are taken finitely often, their marks do not matter); else
+      // accepting and non-accepting states are kept apart.
+      Tgba r = scc_filter(reverse_simulation(t));
+      if (r.num_states() < t.num_states() && marks_agree_in_sccs(r)) {
+        restore_state_based(r);
+        t = remerge(r);
+      } else {
+        t = reverse_simulation(t, true);
+      }
+    }
     if (t.num_states() == before) break;
   }
   t = scc_filter(t);
@@ -66,6 +95,10 @@ Nba reduce_ba(const Nba& b, bool reverse = true) {
 
 Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
                    bool check_children);
+
+/// TGBA size up to which every degeneralization order gets reverse
+/// simulation.
+constexpr std::size_t kReverseEachMax = 16;
 
 /// Replaces `b` by the minimal WDBA of its language when that is smaller and
 /// exact: always for syntactic obligations, otherwise when the two language
@@ -172,16 +205,19 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
       orders.push_back(order);
     }
     bool first = true;
+    // Reverse simulation per order on small automata (cheap there, and it
+    // can change which order wins), else once on the automaton kept.
+    const bool reverse_each = t.num_states() <= kReverseEachMax;
     for (const auto& o : orders) {
       Nba c = reduce_ba(degeneralize(t, o), false);
+      if (reverse_each && c.num_states() > 1) c = reduce_ba(c);
       if (first || c.num_states() < b.num_states() ||
           (c.num_states() == b.num_states() && c.num_edges() < b.num_edges()))
         b = std::move(c);
       first = false;
       if (b.num_states() <= t.num_states()) break;  // as small as the TGBA: good enough
     }
-    // Reverse simulation once, on the automaton kept.
-    if (b.num_states() > 1) b = reduce_ba(b);
+    if (!reverse_each && b.num_states() > 1) b = reduce_ba(b);
     // Large automata here are products of independent obligations (like
     // F a & F b & ...), already deterministic: the subset construction
     // would only cost time.

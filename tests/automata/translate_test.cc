@@ -53,6 +53,17 @@ TEST(Translate, ExactStateCounts) {
       {"G(a -> F b)", Formula::G(Formula::Implies(a(), Formula::F(b()))), 2},
       {"F a & F b", Formula::And(Formula::F(a()), Formula::F(b())), 4},
       {"X a", Formula::X(a()), 3},
+      // Reverse simulation merges (p0 | XX!p3) R p1 with X!p3 (same
+      // predecessors); both loop or leave their SCC on the same letters.
+      {"(a <-> X a) -> ((X X c -> a) R b)",
+       Formula::Implies(Formula::Equiv(a(), Formula::X(a())),
+                        Formula::R(Formula::Implies(Formula::X(Formula::X(c())), a()), b())),
+       6},
+      // X X F a | F G b = X X F(a | G b).
+      {"F X X F a | F G b",
+       Formula::Or(Formula::F(Formula::X(Formula::X(Formula::F(a())))),
+                   Formula::F(Formula::G(b()))),
+       5},
 
   };
   for (const auto& k : cases) {
