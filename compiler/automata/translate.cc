@@ -163,8 +163,10 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
   ltl::Formula g = ltl::simplify(f);
   if (opts.reduce && check_children) g = drop_trivial_children(g, opts);
   Nba b = translate_simplified(f, g, opts, try_wdba);
-  if (opts.reduce && check_children && b.num_states() > 2) {
-    // The other direction of the suspension rewrites sometimes wins.
+  if (opts.reduce && check_children && b.num_states() > 2 && b.num_states() <= 32) {
+    // The other direction of the suspension rewrites sometimes wins (on
+    // the bench suites, not on automata above 32 states since reverse
+    // simulation, where it costs most).
     ltl::Formula g2 = ltl::simplify(f, {.merge_under_f = false});
     if (g2 != g) {
       Nba b2 = translate_simplified(f, g2, opts, try_wdba);
