@@ -6,7 +6,7 @@
 
 #include "compiler/common/atomic_write.h"
 #include "compiler/ltl/formula.h"
-#include "compiler/pipeline/load.h"
+#include "compiler/front/load.h"
 
 namespace vrpc::cli {
 
@@ -57,8 +57,8 @@ std::optional<TaskInput> load_task(const TaskSource& src, const GlobalOptions& g
   }
   in.display = file;
   Diagnostics diags;
-  std::optional<pipeline::LoadedMission> lm = pipeline::load_mission(
-      file, "", use_map ? pipeline::MapUse::kIfNamed : pipeline::MapUse::kNone, diags);
+  std::optional<front::LoadedMission> lm = front::load_mission(
+      file, "", use_map ? front::MapUse::kIfNamed : front::MapUse::kNone, diags);
   print_diagnostics(diags, g);
   if (!lm) return std::nullopt;
   in.source = lm->spec;

@@ -77,5 +77,6 @@ Action register_ltl2nba(CLI::App& app, const GlobalOptions& g);
 Action register_fmt(CLI::App& app, const GlobalOptions& g);
 Action register_compile(CLI::App& app, const GlobalOptions& g);
 Action register_verify(CLI::App& app, const GlobalOptions& g);
+Action register_lint(CLI::App& app, const GlobalOptions& g);
 
 }  // namespace vrpc::cli

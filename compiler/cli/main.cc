@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
       {"compile", "Plan a mission on its map (TL-RRT*) and write the mission bundle",
        register_compile},
       {"verify", "Re-check a mission bundle independently of the planner", register_verify},
+      {"lint", "Find a mission's problems before planning", register_lint},
   };
   std::vector<std::pair<CLI::App*, Action>> actions;
   for (const Sub& s : subs) {

@@ -1,4 +1,4 @@
-#include "compiler/pipeline/load.h"
+#include "compiler/front/load.h"
 
 #include <filesystem>
 
@@ -6,7 +6,7 @@
 #include "compiler/spec/resolve.h"
 #include "compiler/world/map_loader.h"
 
-namespace vrpc::pipeline {
+namespace vrpc::front {
 
 std::optional<LoadedMission> load_mission(const std::string& spec_path,
                                           const std::string& map_override, MapUse use,
@@ -61,4 +61,4 @@ std::optional<LoadedMission> load_mission(const std::string& spec_path,
   return lm;
 }
 
-}  // namespace vrpc::pipeline
+}  // namespace vrpc::front

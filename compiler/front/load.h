@@ -1,4 +1,4 @@
-// The front passes shared by `check` and `compile`: parse the mission, load
+// The front-end passes shared by check, compile and lint: parse the mission, load
 // its map, resolve its names against the map.
 #pragma once
 
@@ -10,7 +10,7 @@
 #include "compiler/spec/mission.h"
 #include "compiler/world/world.h"
 
-namespace vrpc::pipeline {
+namespace vrpc::front {
 
 /// A parsed mission, with its map when it has one.
 struct LoadedMission {
@@ -35,4 +35,4 @@ std::optional<LoadedMission> load_mission(const std::string& spec_path,
                                           const std::string& map_override, MapUse use,
                                           Diagnostics& diags);
 
-}  // namespace vrpc::pipeline
+}  // namespace vrpc::front

@@ -1,1 +1,1 @@
-vrpc_module(vrpc_pipeline vrpc_spec vrpc_automata vrpc_world vrpc_planner vrpc_bundle vrpc_common)
+vrpc_module(vrpc_pipeline vrpc_front vrpc_spec vrpc_automata vrpc_world vrpc_planner vrpc_bundle vrpc_common)

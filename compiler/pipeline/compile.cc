@@ -1,6 +1,6 @@
 #include "compiler/pipeline/compile.h"
 
-#include "compiler/pipeline/load.h"
+#include "compiler/front/load.h"
 
 #include <cmath>
 
@@ -34,8 +34,8 @@ bundle::XY xy(planner::Point p) { return {p.x, p.y}; }
 CompileResult compile(const CompileOptions& opts, const Progress& progress) {
   CompileResult r;
   // parse, load the map, resolve
-  std::optional<LoadedMission> lm =
-      load_mission(opts.spec_path, opts.map_path, MapUse::kRequired, r.diags);
+  std::optional<front::LoadedMission> lm =
+      front::load_mission(opts.spec_path, opts.map_path, front::MapUse::kRequired, r.diags);
   if (!lm) return r;
   const spec::Mission& mission = lm->mission;
   const std::shared_ptr<const SourceFile>& spec_src = lm->spec;
