@@ -264,6 +264,29 @@ BundleCheck verify_bundle_file(const std::string& bundle_path, const std::string
         v.violations.push_back(name + " needs '" + p.name + "' but no target of the right " +
                                (region ? "region" : "class") + " is given");
     }
+    // The label where the subgoal fires satisfies the literals its edges need
+    // (at `locate` itself, or just past it: a firing label starts there).
+    {
+      std::vector<std::pair<ltl::Formula, bool>> lits = literals(gp.formula);
+      std::vector<ltl::Formula> aps;
+      for (auto& [ap, pos] : lits) aps.push_back(ap);
+      if (!aps.empty()) {
+        world::Labeling glab(w, aps);
+        world::Point at = pt(g.locate);
+        world::Point from = g.path.size() >= 2 ? pt(g.path[g.path.size() - 2]) : at;
+        double len = world::distance(from, at);
+        world::Point past = len > 0 ? world::lerp(from, at, 1 + 1e-4 / len) : at;
+        auto satisfied = [&](world::Point p) {
+          world::Label l = glab.label_at(p);
+          for (std::size_t j = 0; j < lits.size(); ++j)
+            if ((((l >> j) & 1) != 0) != lits[j].second) return false;
+          return true;
+        };
+        if (!satisfied(at) && !satisfied(past))
+          v.violations.push_back(name + " fires at " + xy(at) + " where the map's label does not satisfy '" +
+                                 g.guard + "'");
+      }
+    }
     // Avoid set along the subgoal's path.
     std::vector<ltl::Formula> avoid;
     for (const std::string& a : g.avoid) {

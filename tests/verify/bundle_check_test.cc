@@ -107,6 +107,14 @@ TEST(VerifyBundle, BrokenChainAndMalformedBundle) {
   b["subgoals"][1]["from"] = 7;
   std::string v = all(check(b, "chain.json"));
   EXPECT_NE(v.find("subgoal 1 starts in NBA state 7"), std::string::npos) << v;
+  // A subgoal claiming to fire where its guard does not hold (the start, in D).
+  json c = compiled("specs/hospital.mission", "maps/hospital.yaml", 1);
+  c["subgoals"][0]["locate"] = c["subgoals"][0]["start"];
+  c["subgoals"][0]["path"] = json::array({c["subgoals"][0]["start"]});
+  std::string u = all(check(c, "locate.json"));
+  EXPECT_NE(u.find("subgoal 0 fires at (1.000, 1.500) where the map's label does not satisfy"),
+            std::string::npos)
+      << u;
   std::ofstream(tmp("bad.json")) << "{\"format\": \"vrpc-bundle\", \"version\": 3}";
   BundleCheck c = verify_bundle_file(tmp("bad.json"));
   EXPECT_FALSE(c.verdict);
