@@ -108,10 +108,10 @@ TEST(VerifyBundle, BrokenChainAndMalformedBundle) {
   std::string v = all(check(b, "chain.json"));
   EXPECT_NE(v.find("subgoal 1 starts in NBA state 7"), std::string::npos) << v;
   // A subgoal claiming to fire where its guard does not hold (the start, in D).
-  json c = compiled("specs/hospital.mission", "maps/hospital.yaml", 1);
-  c["subgoals"][0]["locate"] = c["subgoals"][0]["start"];
-  c["subgoals"][0]["path"] = json::array({c["subgoals"][0]["start"]});
-  std::string u = all(check(c, "locate.json"));
+  json moved = compiled("specs/hospital.mission", "maps/hospital.yaml", 1);
+  moved["subgoals"][0]["locate"] = moved["subgoals"][0]["start"];
+  moved["subgoals"][0]["path"] = json::array({moved["subgoals"][0]["start"]});
+  std::string u = all(check(moved, "locate.json"));
   EXPECT_NE(u.find("subgoal 0 fires at (1.000, 1.500) where the map's label does not satisfy"),
             std::string::npos)
       << u;
