@@ -1,8 +1,9 @@
 // The LTL -> Büchi pipeline, modelled on Spot's `ltl2tgba -B`:
 // simplify (ltl/simplify.h), symbolic tableau to a TGBA (ltl_to_tgba.h),
 // SCC filtering and direct simulation on the TGBA, SCC-aware
-// degeneralization (degeneralize.h), then SCC filtering and direct
-// simulation again on the state-based automaton; for syntactic obligations,
+// degeneralization (degeneralize.h), then SCC filtering, direct and
+// reverse simulation (simulation.h) on the state-based automaton; for
+// syntactic obligations,
 // the minimal weak deterministic automaton (wdba.h) when it is smaller.
 #include "compiler/automata/translate.h"
 
