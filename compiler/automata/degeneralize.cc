@@ -7,19 +7,22 @@ namespace vrpc::automata {
 
 namespace {
 
-/// Per SCC, a set j implied by another set i (every edge of the SCC in i is
+/// Per SCC, the sets implied by another set (every edge of the SCC in i is
 /// also in j, so a run staying in the SCC that visits i infinitely often
-/// visits j too) is put on every edge of the SCC: the levels skip it.
-Tgba saturate_implied_sets(const Tgba& a, const SccInfo& info) {
-  Tgba r = a;
+/// visits j too): they count as on every edge of the SCC, so the levels
+/// skip them.
+std::vector<Marks> implied_sets(const Tgba& a, const SccInfo& info) {
   const unsigned k = a.num_sets;
+  std::vector<Marks> add(info.count, 0);
+  if (k < 2) return add;
   const std::size_t n = a.num_states();
-  std::vector<std::vector<TgbaEdge*>> edges(info.count);
+  std::vector<std::vector<Marks>> edges(info.count);
   for (StateId s = 0; s < n; ++s)
-    for (TgbaEdge& e : r.out[s])
+    for (const TgbaEdge& e : a.out[s])
       if (info.scc_of[s] >= 0 && info.scc_of[s] == info.scc_of[e.dst])
-        edges[info.scc_of[s]].push_back(&e);
-  for (const auto& es : edges) {
+        edges[info.scc_of[s]].push_back(e.acc);
+  for (int c = 0; c < info.count; ++c) {
+    std::vector<Marks>& es = edges[c];
     if (es.empty()) continue;
     for (unsigned j = 0; j < k; ++j) {
       const Marks bj = Marks{1} << j;
@@ -27,25 +30,27 @@ Tgba saturate_implied_sets(const Tgba& a, const SccInfo& info) {
         if (i == j) continue;
         const Marks bi = Marks{1} << i;
         bool i_full = true, implied = true;
-        for (const TgbaEdge* e : es) {
-          i_full = i_full && (e->acc & bi);
-          if ((e->acc & bi) && !(e->acc & bj)) implied = false;
+        for (Marks m : es) {
+          i_full = i_full && (m & bi);
+          if ((m & bi) && !(m & bj)) implied = false;
         }
         if (implied && !i_full) {
-          for (TgbaEdge* e : es) e->acc |= bj;
+          for (Marks& m : es) m |= bj;
+          add[c] |= bj;
           break;
         }
       }
     }
   }
-  return r;
+  return add;
 }
 
 }  // namespace
 
 Nba degeneralize(const Tgba& a_in, const std::vector<unsigned>& order_in) {
   SccInfo info = compute_sccs(a_in);
-  const Tgba a = a_in.num_sets >= 2 ? saturate_implied_sets(a_in, info) : a_in;
+  const Tgba& a = a_in;
+  const std::vector<Marks> implied = implied_sets(a, info);
   std::vector<unsigned> order = order_in;
   if (order.empty())
     for (unsigned i = 0; i < a.num_sets; ++i) order.push_back(i);
@@ -95,7 +100,8 @@ Nba degeneralize(const Tgba& a_in, const std::vector<unsigned>& order_in) {
         next = entry_level(e.dst);
       } else {
         next = lvl == k ? 0 : lvl;
-        while (next < k && (e.acc >> order[next] & 1)) ++next;
+        const Marks acc = e.acc | implied[info.scc_of[q]];
+        while (next < k && (acc >> order[next] & 1)) ++next;
       }
       r.add_edge(s, get(e.dst, next), e.guard);
     }

@@ -164,6 +164,19 @@ Tgba reverse_simulation(const Tgba& a, bool state_based) {
       pred[e.dst].push_back({s, e.guard, e.acc});
       if (state_based && e.acc != 0) label[s] |= 2;
     }
+  {
+    // Equivalent states have the same label and the same letters on
+    // incoming edges: when no two states agree on both, nothing merges.
+    std::unordered_map<long long, int> seen;
+    bool candidate = false;
+    for (StateId s = 0; s < n && !candidate; ++s) {
+      bdd in = bddfalse;
+      for (const TgbaEdge& e : pred[s]) in |= e.guard;
+      long long key = static_cast<long long>(in.id()) * 4 + label[s];
+      candidate = !seen.emplace(key, 0).second;
+    }
+    if (!candidate) return a;
+  }
   Simulation simres = compute_simulation(pred, k, label, state_based ? 2 : 1);
   const std::vector<std::size_t>& cls = simres.cls;
   const std::size_t num_classes = simres.num_classes;

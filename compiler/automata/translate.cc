@@ -66,7 +66,7 @@ Tgba remerge(const Tgba& t) {
 
 /// SCC filtering and direct simulation, to a fixpoint (at most 3 rounds);
 /// with `reverse`, reverse simulation too.
-Nba reduce_ba(const Nba& b, bool reverse = true) {
+Nba reduce_ba(const Nba& b, bool reverse = false) {
   Tgba t = tgba_of_nba(b);
   for (int round = 0; round < 3; ++round) {
     std::size_t before = t.num_states();
@@ -97,9 +97,9 @@ Nba reduce_ba(const Nba& b, bool reverse = true) {
 Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
                    bool check_children);
 
-/// TGBA size up to which every degeneralization order gets reverse
-/// simulation.
-constexpr std::size_t kReverseEachMax = 16;
+/// Largest state-based automaton that gets reverse simulation (its cost
+/// grows fast with the number of classes).
+constexpr std::size_t kReverseMax = 100;
 
 /// Replaces `b` by the minimal WDBA of its language when that is smaller and
 /// exact: always for syntactic obligations, otherwise when the two language
@@ -208,19 +208,17 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
       orders.push_back(order);
     }
     bool first = true;
-    // Reverse simulation per order on small automata (cheap there, and it
-    // can change which order wins), else once on the automaton kept.
-    const bool reverse_each = t.num_states() <= kReverseEachMax;
+    // Direct simulation per order; reverse simulation (the costlier one)
+    // once, on the automaton kept.
     for (const auto& o : orders) {
       Nba c = reduce_ba(degeneralize(t, o), false);
-      if (reverse_each && c.num_states() > 1) c = reduce_ba(c);
       if (first || c.num_states() < b.num_states() ||
           (c.num_states() == b.num_states() && c.num_edges() < b.num_edges()))
         b = std::move(c);
       first = false;
       if (b.num_states() <= t.num_states()) break;  // as small as the TGBA: good enough
     }
-    if (!reverse_each && b.num_states() > 1) b = reduce_ba(b);
+    if (b.num_states() > 1 && b.num_states() <= kReverseMax) b = reduce_ba(b, true);
     // Large automata here are products of independent obligations (like
     // F a & F b & ...), already deterministic: the subset construction
     // would only cost time.
