@@ -34,3 +34,12 @@ add_executable(parse_fuzzer parse_fuzzer.cc ${vrpc_fuzz_module_srcs})
 target_include_directories(parse_fuzzer PRIVATE ${VRPC_FUZZ_ROOT})
 target_compile_options(parse_fuzzer PRIVATE ${VRPC_FUZZ_FLAGS} -g)
 target_link_options(parse_fuzzer PRIVATE ${VRPC_FUZZ_FLAGS})
+
+# hoa_fuzzer: the HOA reader (compiler/automata) with BuDDy.
+find_library(VRPC_FUZZ_BUDDY bdd REQUIRED)
+file(GLOB vrpc_fuzz_automata_srcs CONFIGURE_DEPENDS ${VRPC_FUZZ_ROOT}/compiler/automata/*.cc)
+add_executable(hoa_fuzzer hoa_fuzzer.cc ${vrpc_fuzz_module_srcs} ${vrpc_fuzz_automata_srcs})
+target_include_directories(hoa_fuzzer PRIVATE ${VRPC_FUZZ_ROOT})
+target_compile_options(hoa_fuzzer PRIVATE ${VRPC_FUZZ_FLAGS} -g)
+target_link_options(hoa_fuzzer PRIVATE ${VRPC_FUZZ_FLAGS})
+target_link_libraries(hoa_fuzzer PRIVATE ${VRPC_FUZZ_BUDDY})
