@@ -153,24 +153,26 @@ ltl::Formula drop_trivial_children(ltl::Formula g, const TranslateOptions& opts)
 }
 
 /// The pipeline after simplification: `g` is the NNF formula to translate,
-/// `f` the original one (for the obligation checks).
+/// `f` the original one (for the obligation checks); `reverse` enables
+/// reverse simulation (skipped for the inner translations, whose automata
+/// only serve language checks).
 Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions& opts,
-                         bool try_wdba);
+                         bool try_wdba, bool reverse);
 
 Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
                    bool check_children) {
   ensure_bdd_init();
-  if (!opts.simplify) return translate_simplified(f, ltl::nnf(f), opts, try_wdba);
+  if (!opts.simplify) return translate_simplified(f, ltl::nnf(f), opts, try_wdba, check_children);
   ltl::Formula g = ltl::simplify(f);
   if (opts.reduce && check_children) g = drop_trivial_children(g, opts);
-  Nba b = translate_simplified(f, g, opts, try_wdba);
+  Nba b = translate_simplified(f, g, opts, try_wdba, check_children);
   if (opts.reduce && check_children && b.num_states() > 2 && b.num_states() <= 32) {
     // The other direction of the suspension rewrites sometimes wins (on
     // the bench suites, not on automata above 32 states since reverse
     // simulation, where it costs most).
     ltl::Formula g2 = ltl::simplify(f, {.merge_under_f = false});
     if (g2 != g) {
-      Nba b2 = translate_simplified(f, g2, opts, try_wdba);
+      Nba b2 = translate_simplified(f, g2, opts, try_wdba, true);
       if (b2.num_states() < b.num_states() ||
           (b2.num_states() == b.num_states() && b2.num_edges() < b.num_edges()))
         b = std::move(b2);
@@ -180,7 +182,7 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
 }
 
 Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions& opts,
-                         bool try_wdba) {
+                         bool try_wdba, bool reverse) {
   Tgba t = ltl_to_tgba(g, opts.simplify);
   if (opts.reduce) {
     t = scc_filter(t);
@@ -218,7 +220,7 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
       first = false;
       if (b.num_states() <= t.num_states()) break;  // as small as the TGBA: good enough
     }
-    if (b.num_states() > 1 && b.num_states() <= kReverseMax) b = reduce_ba(b, true);
+    if (reverse && b.num_states() > 1 && b.num_states() <= kReverseMax) b = reduce_ba(b, true);
     // Large automata here are products of independent obligations (like
     // F a & F b & ...), already deterministic: the subset construction
     // would only cost time.
