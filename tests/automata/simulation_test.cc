@@ -79,7 +79,7 @@ TEST(Degeneralize, ImpliedSetIsSkipped) {
   t.add_state();
   t.add_edge(0, 0, a, 3);
   t.add_edge(0, 0, b & !a, 1);
-  t.add_edge(0, 0, !a & !b, 0);
+  t.add_edge(0, 0, (!a) & (!b), 0);
   Nba ba = degeneralize(t);
   EXPECT_EQ(ba.num_states(), 2u);
 }

@@ -92,14 +92,19 @@ void check_required(const nlohmann::json& schema, const nlohmann::json& value,
     std::string ref = (*s)["$ref"].get<std::string>();  // "#/$defs/name"
     s = &root["$defs"][ref.substr(ref.rfind('/') + 1)];
   }
-  if (s->contains("const")) EXPECT_EQ(value, (*s)["const"]) << path;
+  if (s->contains("const")) {
+    EXPECT_EQ(value, (*s)["const"]) << path;
+  }
   if (s->contains("enum")) {
     bool found = false;
     for (const auto& e : (*s)["enum"]) found = found || e == value;
     EXPECT_TRUE(found) << path << " = " << value;
   }
-  if (s->contains("required"))
-    for (const auto& k : (*s)["required"]) EXPECT_TRUE(value.contains(k.get<std::string>())) << path << "." << k;
+  if (s->contains("required")) {
+    for (const auto& k : (*s)["required"]) {
+      EXPECT_TRUE(value.contains(k.get<std::string>())) << path << "." << k;
+    }
+  }
   if (s->contains("properties") && value.is_object())
     for (auto it = (*s)["properties"].begin(); it != (*s)["properties"].end(); ++it)
       if (value.contains(it.key())) check_required(*it, value[it.key()], root, path + "." + it.key());
