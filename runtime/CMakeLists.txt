@@ -1,1 +1,2 @@
-# runtime/: not yet built (see runtime/README.md)
+# runtime/: modules built so far (see runtime/README.md).
+add_subdirectory(model)

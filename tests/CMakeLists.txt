@@ -21,6 +21,7 @@ vrpc_test_dir(world vrpc_world)
 vrpc_test_dir(planner vrpc_planner vrpc_verify)
 vrpc_test_dir(bundle vrpc_bundle)
 vrpc_test_dir(pipeline vrpc_pipeline vrpc_verify)
+vrpc_test_dir(model vrpc_model)
 
 if(TARGET vrpc)
   add_subdirectory(cli)
