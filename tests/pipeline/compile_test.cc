@@ -12,6 +12,7 @@
 #include "compiler/world/labeling.h"
 #include "compiler/world/map_loader.h"
 #include "compiler/world/world.h"
+#include "verify/bundle_check.h"
 #include "verify/lasso_semantics.h"
 #include "verify/word_acceptance.h"
 
@@ -89,6 +90,14 @@ TEST_P(CompileOnMaps, LassosAreCollisionFreeAndSatisfyTheTask) {
     EXPECT_TRUE(verify::accepts(*hp.nba, word)) << "seed " << seed;
     EXPECT_FALSE(b.subgoals.empty());
     EXPECT_GT(b.lasso.cost, 0);
+    // And the independent verifier accepts the bundle.
+    std::string path = std::string(VRPC_BINARY_DIR) + "/compile_test_bundle.json";
+    bundle::write_bundle(path, b);
+    verify::BundleCheck vc = verify::verify_bundle_file(path, src(c.spec), src(c.map));
+    ASSERT_TRUE(vc.verdict) << render_to_string(vc.diags);
+    std::string bad;
+    for (const std::string& x : vc.verdict->violations) bad += x + "\n";
+    EXPECT_TRUE(vc.verdict->ok()) << bad;
   }
 }
 

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "compiler/automata/translate.h"
 #include "compiler/spec/parse.h"
 #include "verify/lasso_semantics.h"
@@ -50,9 +52,11 @@ TEST(VerifyNba, RemovedEdgeIsCaught) {
         EXPECT_NE(r.automaton_accepts, r.formula_holds);
       }
   }
-  // Removing an edge of a reduced automaton almost always changes the
-  // language; a few removals are harmless (another path covers the words).
-  EXPECT_GE(caught * 10, tried * 8) << caught << " of " << tried;
+  // On these reduced automata every edge is needed, so every removal changes
+  // the language and must be caught (59 removals today).
+  EXPECT_EQ(caught, tried);
+  EXPECT_GE(tried, 50u);
+  std::printf("edge removals caught: %zu of %zu\n", caught, tried);
 }
 
 TEST(VerifyNba, FlippedAcceptanceIsCaught) {
@@ -68,7 +72,9 @@ TEST(VerifyNba, FlippedAcceptanceIsCaught) {
       caught += !r.agree;
     }
   }
-  EXPECT_GE(caught * 10, tried * 8) << caught << " of " << tried;
+  EXPECT_EQ(caught, tried);  // every flip changes the language here (28 today)
+  EXPECT_GE(tried, 20u);
+  std::printf("acceptance flips caught: %zu of %zu\n", caught, tried);
 }
 
 TEST(VerifyNba, AcceptingTooMuchIsFoundThroughTheProduct) {
