@@ -58,7 +58,7 @@ std::vector<std::pair<ltl::Formula, bool>> literals(ltl::Formula g) {
 }
 
 /// A sentence on why a conjunct fails on the word (the common shapes), or "".
-std::string why(ltl::Formula c, const SitedWord& sw, const world::Labeling& lab) {
+std::string why(ltl::Formula c, const SitedWord& sw) {
   using ltl::Op;
   if (c.kind() == Op::kG && c[0].kind() == Op::kF && c[0][0].kind() == Op::kAp)
     return "'" + ltl::to_string(c[0][0]) + "' never holds on the suffix cycle, which repeats forever";
@@ -72,7 +72,6 @@ std::string why(ltl::Formula c, const SitedWord& sw, const world::Labeling& lab)
                (sw.sites[i].suffix ? "suffix" : "prefix") + " segment " +
                std::to_string(sw.sites[i].segment) + ")";
   }
-  (void)lab;
   return "";
 }
 
@@ -187,7 +186,7 @@ BundleCheck verify_bundle_file(const std::string& bundle_path, const std::string
         task.kind() == ltl::Op::kAnd ? task.children() : std::vector<ltl::Formula>{task};
     for (ltl::Formula c : cs) {
       if (holds(c, sw.word)) continue;
-      std::string reason = why(c, sw, *lab);
+      std::string reason = why(c, sw);
       v.violations.push_back("the lasso's word violates '" + ltl::to_string(c) + "'" +
                              (reason.empty() ? "" : ": " + reason) + "; word: " +
                              automata::to_string(sw.word));

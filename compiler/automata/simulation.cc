@@ -105,6 +105,24 @@ Simulation compute_simulation(const std::vector<std::vector<TgbaEdge>>& succ, un
   return res;
 }
 
+/// The states of a quotient of `a` by the classes `cls` (no edges yet):
+/// one state per class, named after its first state, with the initial
+/// state's class initial. `rep` receives each class's first state.
+Tgba quotient_states(const Tgba& a, const std::vector<std::size_t>& cls, std::size_t num_classes,
+                     std::vector<StateId>& rep) {
+  rep.assign(num_classes, UINT32_MAX);
+  for (StateId s = 0; s < a.num_states(); ++s)
+    if (rep[cls[s]] == UINT32_MAX) rep[cls[s]] = s;
+  Tgba r;
+  r.aps = a.aps;
+  r.num_sets = a.num_sets;
+  r.out.resize(num_classes);
+  if (!a.names.empty())
+    for (std::size_t c = 0; c < num_classes; ++c) r.names.push_back(a.names[rep[c]]);
+  r.initial = static_cast<StateId>(cls[a.initial]);
+  return r;
+}
+
 }  // namespace
 
 Tgba direct_simulation(const Tgba& a) {
@@ -117,16 +135,8 @@ Tgba direct_simulation(const Tgba& a) {
   const std::size_t num_classes = simres.num_classes;
 
   // Quotient: each class takes the edges of its first state.
-  std::vector<StateId> rep(num_classes, UINT32_MAX);
-  for (StateId s = 0; s < n; ++s)
-    if (rep[cls[s]] == UINT32_MAX) rep[cls[s]] = s;
-  Tgba r;
-  r.aps = a.aps;
-  r.num_sets = k;
-  r.out.resize(num_classes);
-  if (!a.names.empty())
-    for (std::size_t c = 0; c < num_classes; ++c) r.names.push_back(a.names[rep[c]]);
-  r.initial = static_cast<StateId>(cls[a.initial]);
+  std::vector<StateId> rep;
+  Tgba r = quotient_states(a, cls, num_classes, rep);
   for (std::size_t c = 0; c < num_classes; ++c) {
     for (const TgbaEdge& e : a.out[rep[c]])
       r.add_edge(static_cast<StateId>(c), static_cast<StateId>(cls[e.dst]), e.guard, e.acc);
@@ -184,16 +194,8 @@ Tgba reverse_simulation(const Tgba& a, bool state_based) {
 
   // Quotient: a class takes the edges of all its states (every run of the
   // quotient is dominated, step by step, by a run of `a`).
-  std::vector<StateId> rep(num_classes, UINT32_MAX);
-  for (StateId s = 0; s < n; ++s)
-    if (rep[cls[s]] == UINT32_MAX) rep[cls[s]] = s;
-  Tgba r;
-  r.aps = a.aps;
-  r.num_sets = k;
-  r.out.resize(num_classes);
-  if (!a.names.empty())
-    for (std::size_t c = 0; c < num_classes; ++c) r.names.push_back(a.names[rep[c]]);
-  r.initial = static_cast<StateId>(cls[a.initial]);
+  std::vector<StateId> rep;
+  Tgba r = quotient_states(a, cls, num_classes, rep);
   for (StateId s = 0; s < n; ++s)
     for (const TgbaEdge& e : a.out[s])
       r.add_edge(static_cast<StateId>(cls[s]), static_cast<StateId>(cls[e.dst]), e.guard, e.acc);

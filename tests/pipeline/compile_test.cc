@@ -14,6 +14,7 @@
 #include "compiler/world/world.h"
 #include "verify/bundle_check.h"
 #include "verify/lasso_semantics.h"
+#include "verify/lasso_word.h"
 #include "verify/word_acceptance.h"
 
 namespace vrpc::pipeline {
@@ -21,22 +22,11 @@ namespace {
 
 std::string src(const std::string& rel) { return std::string(VRPC_SOURCE_DIR) + "/" + rel; }
 
-/// The word of a path by the documented definition (docs/BUNDLE.md): L(x0),
-/// then per segment the labels of its pieces (the first skipped when equal
-/// to the label at its start, the last when equal to the label at its end)
-/// and the label at its end.
-void append_segment(const world::Labeling& lab, world::Point a, world::Point b,
-                    std::vector<automata::Letter>& out) {
-  world::Label la = lab.label_at(a), lb = lab.label_at(b);
-  if (!(a == b)) {
-    std::vector<world::LabelChange> ch = lab.label_changes(a, b);
-    for (std::size_t j = 0; j < ch.size(); ++j) {
-      if (j == 0 && ch[j].label == la) continue;
-      if (j + 1 == ch.size() && ch[j].label == lb) continue;
-      out.push_back(ch[j].label);
-    }
-  }
-  out.push_back(lb);
+/// Writes a mission file into the build tree and returns its path.
+std::string write_mission(const std::string& name, const std::string& body) {
+  std::string path = std::string(VRPC_BINARY_DIR) + "/" + name;
+  std::ofstream(path) << "map \"" << src("maps/hospital.yaml") << "\"\n" << body;
+  return path;
 }
 
 struct Case {
@@ -69,21 +59,16 @@ TEST_P(CompileOnMaps, LassosAreCollisionFreeAndSatisfyTheTask) {
     auto pt = [](const bundle::Step& s) { return world::Point{s.at.x, s.at.y}; };
     ASSERT_FALSE(b.lasso.prefix.empty());
     ASSERT_FALSE(b.lasso.suffix.empty());
-    automata::LassoWord word;
-    word.aps = hp.nba->aps;
-    word.prefix.push_back(lab.label_at(pt(b.lasso.prefix[0])));
     EXPECT_TRUE(w.is_free(pt(b.lasso.prefix[0])));
-    for (std::size_t i = 0; i + 1 < b.lasso.prefix.size(); ++i) {
+    for (std::size_t i = 0; i + 1 < b.lasso.prefix.size(); ++i)
       EXPECT_TRUE(w.is_motion_free(pt(b.lasso.prefix[i]), pt(b.lasso.prefix[i + 1])))
           << "prefix segment " << i;
-      append_segment(lab, pt(b.lasso.prefix[i]), pt(b.lasso.prefix[i + 1]), word.prefix);
-    }
     const std::size_t n = b.lasso.suffix.size();
-    for (std::size_t i = 0; i < n; ++i) {
-      world::Point a = pt(b.lasso.suffix[i]), d = pt(b.lasso.suffix[(i + 1) % n]);
-      EXPECT_TRUE(w.is_motion_free(a, d)) << "suffix segment " << i << (i + 1 == n ? " (loop closure)" : "");
-      append_segment(lab, a, d, word.cycle);
-    }
+    for (std::size_t i = 0; i < n; ++i)
+      EXPECT_TRUE(w.is_motion_free(pt(b.lasso.suffix[i]), pt(b.lasso.suffix[(i + 1) % n])))
+          << "suffix segment " << i << (i + 1 == n ? " (loop closure)" : "");
+    // The word recomputed from the map (verify's definition, not the planner's).
+    const automata::LassoWord word = verify::lasso_word(b.lasso, lab).word;
     spec::MissionParse m = spec::parse_mission(SourceFile::read(src(c.spec)));
     ASSERT_TRUE(m.mission);
     EXPECT_TRUE(verify::holds(m.mission->task, word)) << "seed " << seed;
@@ -107,11 +92,7 @@ INSTANTIATE_TEST_SUITE_P(PaperMissions, CompileOnMaps,
                                            Case{"specs/lab.mission", "maps/lab.yaml"}));
 
 TEST(Compile, UnknownNamesAreLocatedErrorsWithTheKnownNames) {
-  std::string path = std::string(VRPC_BINARY_DIR) + "/bad_names.mission";
-  {
-    std::ofstream f(path);
-    f << "map \"" << src("maps/hospital.yaml") << "\"\ntask G F dotor & F nurse^{Q}\n";
-  }
+  std::string path = write_mission("bad_names.mission", "task G F dotor & F nurse^{Q}\n");
   CompileOptions o;
   o.spec_path = path;
   CompileResult r = compile(o);
@@ -123,11 +104,7 @@ TEST(Compile, UnknownNamesAreLocatedErrorsWithTheKnownNames) {
 }
 
 TEST(Compile, UnsatisfiableTaskIsANegativeAnswer) {
-  std::string path = std::string(VRPC_BINARY_DIR) + "/unsat.mission";
-  {
-    std::ofstream f(path);
-    f << "map \"" << src("maps/hospital.yaml") << "\"\ntask G !A & F A\n";
-  }
+  std::string path = write_mission("unsat.mission", "task G !A & F A\n");
   CompileOptions o;
   o.spec_path = path;
   CompileResult r = compile(o);
