@@ -77,7 +77,10 @@ int main(int argc, char** argv) {
     for (int s = 1; s <= seeds; ++s) {
       planner::PlannerParams p;
       p.seed = s;
+      // Set-up (NBA view, geodesic guide) counts toward the first lasso.
+      auto t_setup = std::chrono::steady_clock::now();
       planner::TlRrtStar tl(nba, ws, w.start(), p);
+      double setup = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_setup).count();
       int mark = 0;
       while (mark < 3) {
         tl.solve(planner::Termination{100, 10});
@@ -88,7 +91,7 @@ int main(int argc, char** argv) {
         }
       }
       if (tl.stats().first_solution_seconds >= 0)
-        first.push_back(1000 * tl.stats().first_solution_seconds);
+        first.push_back(1000 * (setup + tl.stats().first_solution_seconds));
       else
         ++failed;
       rate.push_back(tl.stats().iterations / tl.stats().seconds);
@@ -105,7 +108,7 @@ int main(int argc, char** argv) {
                 c.map + 5, task.c_str(), ref.cost, ref.seconds, median(first), maxof(first),
                 median(ratio[0]), median(ratio[1]), r1, median(rate), target.c_str());
   }
-  std::printf("ratios are medians over seeds of best cost / reference cost (below 1: TL-RRT* beat "
+  std::printf("first_ms includes the planner's set-up (NBA view, geodesic guide); ratios are medians over seeds of best cost / reference cost (below 1: TL-RRT* beat "
               "the grid)\n");
   return 0;
 }
