@@ -1,2 +1,6 @@
-# runtime/: modules built so far (see runtime/README.md).
+# runtime/: see README.md. Order follows the dependencies.
 add_subdirectory(model)
+add_subdirectory(perception)
+add_subdirectory(control)
+add_subdirectory(backends)
+add_subdirectory(executive)

@@ -78,5 +78,9 @@ Action register_fmt(CLI::App& app, const GlobalOptions& g);
 Action register_compile(CLI::App& app, const GlobalOptions& g);
 Action register_verify(CLI::App& app, const GlobalOptions& g);
 Action register_lint(CLI::App& app, const GlobalOptions& g);
+Action register_run(CLI::App& app, const GlobalOptions& g);
+Action register_sim(CLI::App& app, const GlobalOptions& g);
+Action register_gait_test(CLI::App& app, const GlobalOptions& g);
+Action register_report(CLI::App& app, const GlobalOptions& g);
 
 }  // namespace vrpc::cli

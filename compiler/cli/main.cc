@@ -36,6 +36,11 @@ int main(int argc, char** argv) {
        register_compile},
       {"verify", "Re-check a mission bundle independently of the planner", register_verify},
       {"lint", "Find a mission's problems before planning", register_lint},
+      {"run", "Execute a mission bundle on a backend (simulator or robot); write an event log",
+       register_run},
+      {"sim", "Monte Carlo: run a bundle over randomized variations of a scenario", register_sim},
+      {"gait-test", "Try the A1's locomotion alone (MuJoCo, headless)", register_gait_test},
+      {"report", "Write an HTML report of a bundle or a run", register_report},
   };
   std::vector<std::pair<CLI::App*, Action>> actions;
   for (const Sub& s : subs) {

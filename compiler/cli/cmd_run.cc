@@ -1,0 +1,13 @@
+// vrpc run: placeholder registration until its issue lands; says so and fails.
+#include "compiler/cli/cli.h"
+
+namespace vrpc::cli {
+
+Action register_run(CLI::App& app, const GlobalOptions&) {
+  return [] {
+    print_error("'run' is not built yet");
+    return kError;
+  };
+}
+
+}  // namespace vrpc::cli
