@@ -1,0 +1,86 @@
+#include "runtime/perception/dbscan.h"
+
+#include <nanoflann.hpp>
+#include <stdexcept>
+#include <string>
+
+namespace vrpc::perception {
+namespace {
+
+/// nanoflann's dataset adaptor over a vector of Eigen points.
+struct PointsAdaptor {
+  const std::vector<Eigen::Vector3d>& pts;
+  std::size_t kdtree_get_point_count() const { return pts.size(); }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
+};
+
+using KdTree =
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+                                        PointsAdaptor, 3, std::uint32_t>;
+
+}  // namespace
+
+int Clustering::largest() const {
+  int best = -1;
+  for (int c = 0; c < cluster_count(); ++c)
+    if (best < 0 || sizes[c] > sizes[best]) best = c;
+  return best;
+}
+
+Clustering dbscan(const std::vector<Eigen::Vector3d>& points, const DbscanConfig& config) {
+  if (!(config.eps > 0))
+    throw std::invalid_argument("dbscan: eps must be > 0, got " + std::to_string(config.eps));
+  if (config.min_pts < 1)
+    throw std::invalid_argument("dbscan: min_pts must be >= 1, got " +
+                                std::to_string(config.min_pts));
+  constexpr int kUnvisited = -2;
+  Clustering out;
+  const std::size_t n = points.size();
+  out.labels.assign(n, kUnvisited);
+  if (n == 0) return out;
+  PointsAdaptor adaptor{points};
+  KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
+  const double r2 = config.eps * config.eps;
+  nanoflann::SearchParams params(32, 0.0f, /*sorted=*/false);
+  std::vector<std::pair<std::uint32_t, double>> hits;
+  std::vector<std::uint32_t> queue;
+  auto neighbours = [&](std::size_t i) {
+    hits.clear();
+    tree.radiusSearch(points[i].data(), r2, hits, params);
+    return hits.size();
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    if (out.labels[i] != kUnvisited) continue;
+    if (neighbours(i) < static_cast<std::size_t>(config.min_pts)) {
+      out.labels[i] = kNoise;  // may become a border point of a later cluster
+      continue;
+    }
+    const int c = out.cluster_count();
+    out.sizes.push_back(0);
+    out.labels[i] = c;
+    ++out.sizes[c];
+    queue.clear();
+    for (const auto& h : hits) queue.push_back(h.first);
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const std::uint32_t j = queue[q];
+      if (out.labels[j] == kNoise) {  // border point
+        out.labels[j] = c;
+        ++out.sizes[c];
+        continue;
+      }
+      if (out.labels[j] != kUnvisited) continue;
+      out.labels[j] = c;
+      ++out.sizes[c];
+      if (neighbours(j) >= static_cast<std::size_t>(config.min_pts))
+        for (const auto& h : hits)
+          if (out.labels[h.first] < 0) queue.push_back(h.first);
+    }
+  }
+  return out;
+}
+
+}  // namespace vrpc::perception
