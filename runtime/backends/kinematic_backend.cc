@@ -1,0 +1,170 @@
+#include "runtime/backends/kinematic_backend.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "runtime/backends/scenario_loader.h"
+
+namespace vrpc::backends {
+namespace {
+
+double finite_or_zero(double v) {
+  return std::isfinite(v) ? v : 0.0;
+}
+
+std::vector<std::string> classes_by_index(const Scenario& s) {
+  std::vector<std::string> out;
+  for (const SimInstance& i : s.instances) out.push_back(i.object_class);
+  return out;
+}
+
+/// Distance from p to the footprint of a shape centred at c (negative inside).
+double shape_distance(const Shape& sh, world::Point c, world::Point p) {
+  if (sh.kind == Shape::kCylinder) return world::distance(p, c) - sh.radius;
+  double cs = std::cos(sh.yaw), sn = std::sin(sh.yaw);
+  world::Point rel = p - c;
+  double lx = std::abs(cs * rel.x + sn * rel.y) - 0.5 * sh.size_x;
+  double ly = std::abs(-sn * rel.x + cs * rel.y) - 0.5 * sh.size_y;
+  if (lx <= 0 && ly <= 0) return std::max(lx, ly);
+  return std::hypot(std::max(lx, 0.0), std::max(ly, 0.0));
+}
+
+}  // namespace
+
+KinematicBackend::KinematicBackend(Scenario scenario)
+    : scenario_(std::move(scenario)),
+      world_(scenario_.map),
+      scene_(scenario_.map, scenario_.heights),
+      camera_(scenario_.camera, scene_),
+      detector_(scenario_.detector, classes_by_index(scenario_), scenario_.classes()),
+      rng_(scenario_.seed),
+      pose_(scenario_.start) {}
+
+std::unique_ptr<KinematicBackend> KinematicBackend::from_file(const std::string& path) {
+  return std::make_unique<KinematicBackend>(load_scenario_or_throw(path));
+}
+
+void KinematicBackend::command(const VelocityCommand& cmd) {
+  const RobotLimits& l = scenario_.limits;
+  VelocityCommand c;
+  c.vx = std::clamp(finite_or_zero(cmd.vx), -l.max_reverse_speed, l.max_speed);
+  c.vy = std::clamp(finite_or_zero(cmd.vy), -l.max_lateral_speed, l.max_lateral_speed);
+  double speed = std::hypot(c.vx, c.vy);
+  if (speed > l.max_speed) c.vx *= l.max_speed / speed, c.vy *= l.max_speed / speed;
+  c.yaw_rate = std::clamp(finite_or_zero(cmd.yaw_rate), -l.max_yaw_rate, l.max_yaw_rate);
+  command_ = c;
+}
+
+double KinematicBackend::object_clearance(world::Point p) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const SimInstance& si : scenario_.instances) {
+    if (!si.solid || !si.present_at(time_)) continue;
+    best = std::min(best, shape_distance(si.shape, si.position_at(time_), p));
+  }
+  return best;
+}
+
+bool KinematicBackend::touches_object(world::Point p) const {
+  return object_clearance(p) <= world_.footprint_radius();
+}
+
+bool KinematicBackend::blocked_move(world::Point a, world::Point b) const {
+  if (!(a == b) && !world_.is_motion_free(a, b)) return true;
+  double r = world_.footprint_radius();
+  for (const SimInstance& si : scenario_.instances) {
+    if (!si.solid || !si.present_at(time_)) continue;
+    world::Point c = si.position_at(time_);
+    double db = shape_distance(si.shape, c, b);
+    // Touching at b is blocking unless the move gets away from the object
+    // (a person may walk into the standing robot).
+    if (db <= r && db <= shape_distance(si.shape, c, a)) return true;
+  }
+  return false;
+}
+
+StepStatus KinematicBackend::step(double dt) {
+  if (!(dt > 0)) return StepStatus::kOk;
+  const RobotLimits& l = scenario_.limits;
+  StepStatus status = StepStatus::kOk;
+  int n = std::max(1, static_cast<int>(std::ceil(dt / 0.01 - 1e-9)));
+  double h = dt / n;
+  for (int i = 0; i < n; ++i) {
+    // Velocity toward the command within the acceleration limits.
+    VelocityCommand v0 = velocity_;
+    double ax = command_.vx - v0.vx, ay = command_.vy - v0.vy;
+    double a = std::hypot(ax, ay), amax = l.max_accel * h;
+    if (a > amax) ax *= amax / a, ay *= amax / a;
+    velocity_.vx = v0.vx + ax;
+    velocity_.vy = v0.vy + ay;
+    double aw =
+        std::clamp(command_.yaw_rate - v0.yaw_rate, -l.max_yaw_accel * h, l.max_yaw_accel * h);
+    velocity_.yaw_rate = v0.yaw_rate + aw;
+    // Trapezoidal velocities, midpoint heading.
+    double vx = 0.5 * (v0.vx + velocity_.vx), vy = 0.5 * (v0.vy + velocity_.vy);
+    double w = 0.5 * (v0.yaw_rate + velocity_.yaw_rate);
+    double yaw_mid = pose_.yaw + 0.5 * w * h;
+    double c = std::cos(yaw_mid), s = std::sin(yaw_mid);
+    world::Point from = pose_.position();
+    world::Point to{from.x + (c * vx - s * vy) * h, from.y + (s * vx + c * vy) * h};
+    time_ += h;  // objects where they are at the end of the sub-step
+    if (!(to == from) && blocked_move(from, to)) {
+      // Stop at contact: the largest free fraction of the move (bisection).
+      double lo = 0, hi = 1;
+      for (int it = 0; it < 24; ++it) {
+        double mid = 0.5 * (lo + hi);
+        if (blocked_move(from, world::lerp(from, to, mid)))
+          hi = mid;
+        else
+          lo = mid;
+      }
+      to = lo > 0 ? world::lerp(from, to, lo) : from;
+      velocity_.vx = velocity_.vy = 0;
+      status = StepStatus::kBlocked;
+    }
+    pose_.x = to.x;
+    pose_.y = to.y;
+    pose_.yaw = std::remainder(pose_.yaw + w * h, 2 * M_PI);
+  }
+  return status;
+}
+
+void KinematicBackend::place_objects() {
+  std::vector<PlacedObject> objs;
+  for (std::size_t i = 0; i < scenario_.instances.size(); ++i) {
+    const SimInstance& si = scenario_.instances[i];
+    if (!si.present_at(time_)) continue;
+    objs.push_back({static_cast<int>(i), si.position_at(time_), si.shape});
+  }
+  scene_.set_objects(std::move(objs));
+}
+
+CameraRender KinematicBackend::render_now() {
+  place_objects();
+  return camera_.render(pose_, time_, nullptr);
+}
+
+std::optional<perception::Frame> KinematicBackend::capture() {
+  double due = next_frame_ / scenario_.camera.rate;
+  if (time_ + 1e-9 < due) return std::nullopt;
+  next_frame_ = static_cast<long>(std::floor(time_ * scenario_.camera.rate + 1e-9)) + 1;
+  place_objects();
+  CameraRender r = camera_.render(pose_, time_, &rng_);
+  r.frame.boxes = detector_.detect(r, rng_);
+  return std::move(r.frame);
+}
+
+std::vector<TrueInstance> KinematicBackend::truth() const {
+  std::vector<TrueInstance> out;
+  for (const SimInstance& si : scenario_.instances) {
+    TrueInstance t;
+    t.id = si.id;
+    t.object_class = si.object_class;
+    t.position = si.position_at(time_);
+    t.present = si.present_at(time_);
+    t.moving = t.present && si.moving_at(time_);
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+}  // namespace vrpc::backends

@@ -1,0 +1,162 @@
+#include "runtime/backends/prism_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vrpc::backends {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Clips the ray o + s d to the slab lo <= x <= hi (one axis); false when it misses.
+bool clip_slab(double o, double d, double lo, double hi, double& s0, double& s1) {
+  if (d == 0) return o >= lo && o <= hi;
+  double a = (lo - o) / d, b = (hi - o) / d;
+  if (a > b) std::swap(a, b);
+  s0 = std::max(s0, a);
+  s1 = std::min(s1, b);
+  return s0 <= s1;
+}
+
+}  // namespace
+
+PrismScene::PrismScene(const world::Map& map, const SolidHeights& heights)
+    : grid_height_(heights.grid) {
+  for (const world::Wall& w : map.walls) add_polygon(w.polygon, heights.walls);
+  for (const world::Obstacle& o : map.obstacles) add_polygon(o.polygon, heights.obstacles);
+  if (map.occupancy) {
+    const world::OccupancyGrid& g = *map.occupancy;
+    has_grid_ = true;
+    grid_width_ = g.width;
+    grid_rows_ = g.height;
+    grid_resolution_ = g.resolution;
+    grid_origin_ = g.origin;
+    blocked_.resize(static_cast<std::size_t>(g.width) * g.height);
+    for (int r = 0; r < g.height; ++r)
+      for (int c = 0; c < g.width; ++c) blocked_[r * g.width + c] = g.blocked(c, r);
+  }
+}
+
+void PrismScene::add_polygon(const world::Polygon& poly, double height) {
+  std::vector<world::Polygon> parts;
+  bool convex = true;
+  for (std::size_t i = 0; i < poly.size() && convex; ++i) {
+    world::Point a = poly[i], b = poly[(i + 1) % poly.size()], c = poly[(i + 2) % poly.size()];
+    if (world::cross(b - a, c - b) < 0) convex = false;
+  }
+  if (convex)
+    parts.push_back(poly);
+  else
+    parts = world::convex_partition(poly);
+  for (world::Polygon& p : parts) {
+    Piece piece;
+    piece.height = height;
+    world::Point c;
+    for (world::Point v : p) c = c + v;
+    piece.centre = (1.0 / static_cast<double>(p.size())) * c;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      world::Point e = p[(i + 1) % p.size()] - p[i];
+      double len = world::norm(e);
+      piece.normals.push_back({e.y / len, -e.x / len});  // right of a ccw edge: outward
+      piece.radius = std::max(piece.radius, world::distance(p[i], piece.centre));
+    }
+    piece.vertices = std::move(p);
+    pieces_.push_back(std::move(piece));
+  }
+}
+
+void PrismScene::cast(world::Point o, world::Point d, double s_max,
+                      std::vector<PrismInterval>& out) const {
+  for (const Piece& p : pieces_) {
+    world::Point oc = p.centre - o;
+    double along = world::dot(oc, d);
+    double perp = world::cross(d, oc);
+    if (std::abs(perp) > p.radius || along + p.radius < 0 || along - p.radius > s_max) continue;
+    double s0 = -kInf, s1 = kInf;
+    bool hit = true;
+    for (std::size_t i = 0; i < p.vertices.size() && hit; ++i) {
+      const world::Point n = p.normals[i];
+      double denom = world::dot(n, d);
+      double num = world::dot(n, p.vertices[i] - o);  // inside: dot(n, x - v) <= 0
+      if (denom == 0) {
+        if (num < 0) hit = false;
+      } else if (denom < 0) {
+        s0 = std::max(s0, num / denom);
+      } else {
+        s1 = std::min(s1, num / denom);
+      }
+      if (s0 > s1) hit = false;
+    }
+    if (!hit || s1 <= 0 || s0 > s_max) continue;
+    out.push_back({std::max(s0, 0.0), s1, p.height, -1});
+  }
+  if (has_grid_) cast_grid(o, d, s_max, out);
+  for (const PlacedObject& ob : objects_) {
+    const Shape& sh = ob.shape;
+    if (sh.kind == Shape::kCylinder) {
+      world::Point oc = ob.position - o;
+      double b = world::dot(oc, d);
+      double perp = world::cross(d, oc);
+      double disc = sh.radius * sh.radius - perp * perp;
+      if (disc < 0) continue;
+      double h = std::sqrt(disc);
+      double s0 = b - h, s1 = b + h;
+      if (s1 <= 0) continue;
+      out.push_back({std::max(s0, 0.0), s1, sh.height, ob.index});
+    } else {
+      // The box's own frame: rotate the ray by -yaw about its centre.
+      double c = std::cos(sh.yaw), s = std::sin(sh.yaw);
+      world::Point rel = o - ob.position;
+      world::Point lo{c * rel.x + s * rel.y, -s * rel.x + c * rel.y};
+      world::Point ld{c * d.x + s * d.y, -s * d.x + c * d.y};
+      double s0 = -kInf, s1 = kInf;
+      if (!clip_slab(lo.x, ld.x, -0.5 * sh.size_x, 0.5 * sh.size_x, s0, s1)) continue;
+      if (!clip_slab(lo.y, ld.y, -0.5 * sh.size_y, 0.5 * sh.size_y, s0, s1)) continue;
+      if (s1 <= 0) continue;
+      out.push_back({std::max(s0, 0.0), s1, sh.height, ob.index});
+    }
+  }
+}
+
+void PrismScene::cast_grid(world::Point o, world::Point d, double s_max,
+                           std::vector<PrismInterval>& out) const {
+  const int width = grid_width_, rows = grid_rows_;
+  const double res = grid_resolution_;
+  // The ray in cell units, clipped to the grid rectangle.
+  double gx = (o.x - grid_origin_.x) / res, gy = (o.y - grid_origin_.y) / res;
+  double s0 = 0, s1 = s_max / res;
+  if (!clip_slab(gx, d.x, 0, width, s0, s1) || !clip_slab(gy, d.y, 0, rows, s0, s1)) return;
+  double px = gx + s0 * d.x, py = gy + s0 * d.y;
+  int col = std::clamp(static_cast<int>(std::floor(px)), 0, width - 1);
+  int row = std::clamp(static_cast<int>(std::floor(py)), 0, rows - 1);
+  int step_c = d.x > 0 ? 1 : -1, step_r = d.y > 0 ? 1 : -1;
+  double t_dc = d.x != 0 ? std::abs(1.0 / d.x) : kInf;
+  double t_dr = d.y != 0 ? std::abs(1.0 / d.y) : kInf;
+  double next_c = d.x > 0 ? s0 + (col + 1 - px) * t_dc : (d.x < 0 ? s0 + (px - col) * t_dc : kInf);
+  double next_r = d.y > 0 ? s0 + (row + 1 - py) * t_dr : (d.y < 0 ? s0 + (py - row) * t_dr : kInf);
+  double s = s0;
+  double run_start = -1;
+  while (s <= s1) {
+    double exit = std::min(next_c, next_r);
+    bool b = blocked_[static_cast<std::size_t>(row) * width + col] != 0;
+    if (b && run_start < 0) run_start = s;
+    if (!b && run_start >= 0) {
+      out.push_back({run_start * res, s * res, grid_height_, -1});
+      run_start = -1;
+    }
+    s = exit;
+    if (next_c < next_r) {
+      col += step_c;
+      next_c += t_dc;
+      if (col < 0 || col >= width) break;
+    } else {
+      row += step_r;
+      next_r += t_dr;
+      if (row < 0 || row >= rows) break;
+    }
+  }
+  if (run_start >= 0) out.push_back({run_start * res, std::min(s, s1) * res, grid_height_, -1});
+}
+
+}  // namespace vrpc::backends
