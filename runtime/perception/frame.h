@@ -5,7 +5,6 @@
 #pragma once
 
 #include <Eigen/Geometry>
-
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -37,8 +36,8 @@ struct DetectionBox {
 
 /// One frame of the robot's head camera.
 struct Frame {
-  double time = 0;                 ///< seconds since the run started
-  CameraIntrinsics intrinsics;     ///< of this frame
+  double time = 0;              ///< seconds since the run started
+  CameraIntrinsics intrinsics;  ///< of this frame
   /// Camera pose: maps optical-frame points to world points (world: x, y on
   /// the floor plane as in the map, z up).
   Eigen::Isometry3d world_from_camera = Eigen::Isometry3d::Identity();
@@ -51,7 +50,9 @@ struct Frame {
   std::vector<DetectionBox> boxes;
 
   /// Depth at pixel (u, v).
-  float depth_at(int u, int v) const { return depth[static_cast<std::size_t>(v) * intrinsics.width + u]; }
+  float depth_at(int u, int v) const {
+    return depth[static_cast<std::size_t>(v) * intrinsics.width + u];
+  }
 };
 
 }  // namespace vrpc::perception

@@ -1,0 +1,120 @@
+#include "runtime/perception/perception.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "runtime/perception/cluster_summary.h"
+
+namespace vrpc::perception {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double us_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+}
+
+/// The median optical depth of world points seen from `camera` (world position).
+double median_range(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector3d& camera) {
+  std::vector<double> r;
+  r.reserve(pts.size());
+  for (const auto& p : pts) r.push_back((p - camera).norm());
+  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+  return r[r.size() / 2];
+}
+
+}  // namespace
+
+Perception::Perception(const PerceptionConfig& config, std::vector<PriorInstance> priors)
+    : config_(config), tracker_(config.tracker), world_(std::move(priors), config.world) {}
+
+bool Perception::is_person(const std::string& object_class) const {
+  return std::find(config_.person_classes.begin(), config_.person_classes.end(), object_class) !=
+         config_.person_classes.end();
+}
+
+PerceptionResult Perception::process(const Frame& frame) {
+  const auto t_start = Clock::now();
+  PerceptionResult out;
+  StageTimings& tm = out.timings;
+  const Eigen::Vector3d camera = frame.world_from_camera.translation();
+  std::vector<Observation> obs;
+  for (std::size_t b = 0; b < frame.boxes.size(); ++b) {
+    const DetectionBox& box = frame.boxes[b];
+    if (box.score < config_.min_score) continue;
+    auto t0 = Clock::now();
+    const BoxPoints bp = lift_box(frame, box, config_.lifting);
+    tm.lift_us += us_since(t0);
+    if (static_cast<int>(bp.points.size()) < config_.min_points) continue;
+
+    t0 = Clock::now();
+    DbscanConfig dc = config_.dbscan;
+    const double spacing = bp.stride * median_range(bp.points, camera) / frame.intrinsics.fx;
+    dc.eps = std::max(dc.eps, config_.eps_pixel_spacings * spacing);
+    const Clustering cl = dbscan(bp.points, dc);
+    tm.cluster_us += us_since(t0);
+    const int largest = cl.largest();
+    if (largest < 0 || cl.sizes[largest] < config_.min_points) continue;
+
+    t0 = Clock::now();
+    const ClusterSummary s = summarize_cluster(bp.points, cl.labels, largest, true);
+    tm.hull_us += us_since(t0);
+
+    Observation o;
+    o.object_class = box.object_class;
+    o.box_index = static_cast<int>(b);
+    o.size = s.extent();
+    o.hull_area = s.hull.area;
+    o.score = box.score;
+    o.point_count = s.point_count;
+    o.box_points = static_cast<int>(bp.points.size());
+    o.raw_position = s.centroid;
+    o.person = is_person(box.object_class);
+    if (o.person) {
+      t0 = Clock::now();
+      const CylinderFit fit = fit_cylinder(bp.points, s.centroid.head<2>(), config_.cylinder,
+                                           Eigen::Vector2d(camera.head<2>()));
+      tm.cylinder_us += us_since(t0);
+      o.raw_position.head<2>() = fit.centre;
+      o.frac = fit.frac();
+    }
+    obs.push_back(std::move(o));
+  }
+
+  auto t0 = Clock::now();
+  // One object in two boxes: keep the observation with more points.
+  std::vector<bool> drop(obs.size(), false);
+  for (std::size_t i = 0; i < obs.size(); ++i)
+    for (std::size_t j = i + 1; j < obs.size(); ++j) {
+      if (drop[i] || drop[j] || obs[i].object_class != obs[j].object_class) continue;
+      if ((obs[i].raw_position - obs[j].raw_position).head<2>().norm() >= config_.merge_distance)
+        continue;
+      drop[obs[i].point_count >= obs[j].point_count ? j : i] = true;
+    }
+  for (std::size_t i = 0; i < obs.size(); ++i)
+    if (!drop[i]) out.observations.push_back(std::move(obs[i]));
+  std::vector<TrackMeasurement> ms;
+  ms.reserve(out.observations.size());
+  for (const Observation& o : out.observations) ms.push_back({o.object_class, o.raw_position});
+  const std::vector<int> ids = tracker_.update(frame.time, ms);
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    Observation& o = out.observations[i];
+    o.track_id = ids[i];
+    const Track* tr = tracker_.find(ids[i]);
+    if (!tr) continue;  // only when max_unseen < 0
+    const DriftState d = tr->drift.state();
+    o.track_hits = tr->hits;
+    o.position = d.position;
+    o.moving = d.moving;
+    o.velocity = d.velocity;
+  }
+  tm.track_us = us_since(t0);
+
+  t0 = Clock::now();
+  out.changes = world_.update(frame, out.observations);
+  tm.world_us = us_since(t0);
+  tm.total_us = us_since(t_start);
+  return out;
+}
+
+}  // namespace vrpc::perception

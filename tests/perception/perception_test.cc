@@ -1,0 +1,110 @@
+#include "runtime/perception/perception.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "runtime/perception/synthetic_scene.h"
+
+namespace vrpc::perception {
+namespace {
+
+// A room seen from a fixed camera: a static doctor, a person walking across,
+// two cans (one of them on the map), a wall behind; 10 Hz frames with noise.
+struct Room {
+  SyntheticScene scene;
+  Eigen::Vector2d doctor{3.5, 0.8};
+  Eigen::Vector2d walker(double t) const { return {5.0, -2.0 + 0.8 * t}; }
+  void at(double t) {
+    scene = {};
+    scene.cylinders.push_back({"doctor", doctor, 0.2, 0, 1.75});
+    scene.cylinders.push_back({"person", walker(t), 0.2, 0, 1.7});
+    scene.cylinders.push_back({"can", {4.0, -0.6}, 0.04, 0, 0.12});
+    scene.cylinders.push_back({"can", {2.0, 0.4}, 0.04, 0, 0.12});
+    scene.boxes.push_back({"", {6, -4, 0}, {6.2, 4, 2.5}});
+  }
+};
+
+TEST(Perception, PipelineOnARenderedRoom) {
+  Room room;
+  std::vector<PriorInstance> priors = {{"can_b", "can", {4.0, -0.6}, 0.5, false, 0.06},
+                                       {"can_gone", "can", {3.0, 0.0}, 0.3, false, 0.06},
+                                       {"doctor", "doctor", {3.5, 0.8}, 1.0, true, 1.2}};
+  Perception p({}, priors);
+  const Eigen::Isometry3d cam = camera_pose({0, 0, 1.0}, 0.0, 0.2);
+  std::map<std::string, int> track_of;  // class@start -> track
+  std::vector<WorldChange> all_changes;
+  bool walker_moving_late = true, doctor_static = true;
+  double worst_doctor = 0, worst_walker = 0;
+  for (int i = 0; i < 25; ++i) {
+    const double t = 0.1 * i;
+    room.at(t);
+    RenderOptions opt;
+    opt.depth_noise = 0.005;
+    opt.seed = 1000 + i;
+    const Frame f = render(room.scene, cam, t, opt);
+    ASSERT_EQ(f.boxes.size(), 4u) << "frame " << i;
+    const PerceptionResult r = p.process(f);
+    ASSERT_EQ(r.observations.size(), 4u) << "frame " << i;
+    EXPECT_GT(r.timings.total_us, 0);
+    EXPECT_GE(r.timings.total_us, r.timings.cluster_us);
+    for (const Observation& o : r.observations) {
+      const std::string key = o.object_class + std::to_string(o.box_index);
+      if (i == 0) track_of[key] = o.track_id;
+      EXPECT_EQ(track_of[key], o.track_id) << key << " frame " << i;
+      EXPECT_GT(o.point_count, 10);
+      if (o.object_class == "doctor") {
+        EXPECT_TRUE(o.person);
+        worst_doctor = std::max(worst_doctor, (o.raw_position.head<2>() - room.doctor).norm());
+        if (o.moving) doctor_static = false;
+        EXPECT_GT(o.frac, 0.5);
+        EXPECT_NEAR(o.size.z(), 1.75 - 0.05, 0.05);
+      }
+      if (o.object_class == "person") {
+        worst_walker = std::max(worst_walker, (o.raw_position.head<2>() - room.walker(t)).norm());
+        if (i >= 10 && !o.moving) walker_moving_late = false;
+        if (i >= 10) {
+          EXPECT_NEAR(o.velocity.y(), 0.8, 0.2);
+        }
+      }
+      if (o.object_class == "can") {
+        EXPECT_FALSE(o.person);
+      }
+    }
+    all_changes.insert(all_changes.end(), r.changes.begin(), r.changes.end());
+  }
+  EXPECT_LT(worst_doctor, 0.05);
+  EXPECT_LT(worst_walker, 0.06);
+  EXPECT_TRUE(doctor_static);
+  EXPECT_TRUE(walker_moving_late);
+  // The unmapped can is new, the absent one missing; the walker is a new
+  // person; the doctor and can_b stay as mapped.
+  std::map<std::string, std::string> kinds;
+  for (const WorldChange& c : all_changes) kinds[c.id] += std::string(to_string(c.kind)) + " ";
+  EXPECT_EQ(kinds["can#3"], "new ");
+  EXPECT_EQ(kinds["can_gone"], "missing ");
+  EXPECT_EQ(kinds["person#1"].substr(0, 4), "new ");
+  EXPECT_EQ(kinds.count("can_b"), 0u);
+  EXPECT_EQ(kinds.count("doctor"), 0u);
+  EXPECT_EQ(p.world().instances().size(), 5u);
+}
+
+TEST(Perception, LowScoresEmptyBoxesAndDuplicatesAreDropped) {
+  SyntheticScene scene;
+  scene.cylinders.push_back({"can", {2.0, 0.0}, 0.05, 0, 0.3});
+  Frame f = render(scene, camera_pose({0, 0, 1.0}, 0.0, 0.2), 0);
+  ASSERT_EQ(f.boxes.size(), 1u);
+  f.boxes.push_back(f.boxes[0]);                  // the same can boxed twice
+  f.boxes.push_back({"can", 0.1, 0, 0, 50, 50});  // low score
+  f.boxes.push_back({"bag", 0.9, 0, 0, 10, 5});   // sky: no points
+  Perception p;
+  const PerceptionResult r = p.process(f);
+  ASSERT_EQ(r.observations.size(), 1u);
+  EXPECT_EQ(r.observations[0].box_index, 0);
+  EXPECT_NEAR(r.observations[0].raw_position.x(), 2.0, 0.06);
+  EXPECT_TRUE(p.is_person("nurse"));
+  EXPECT_FALSE(p.is_person("can"));
+}
+
+}  // namespace
+}  // namespace vrpc::perception
