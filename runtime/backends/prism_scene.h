@@ -35,7 +35,11 @@ class PrismScene {
  public:
   /// Walls at heights.walls, obstacles at heights.obstacles, blocked grid
   /// cells at heights.grid; non-convex polygons are split into convex pieces.
-  PrismScene(const world::Map& map, const SolidHeights& heights);
+  /// Blocked cells are merged into rectangles; up to max_grid_rectangles of
+  /// them become pieces, more are walked cell by cell along each ray
+  /// (Amanatides–Woo). Both give the same intervals up to rounding.
+  PrismScene(const world::Map& map, const SolidHeights& heights,
+             std::size_t max_grid_rectangles = 512);
 
   /// Replaces the objects.
   void set_objects(std::vector<PlacedObject> objects) { objects_ = std::move(objects); }
@@ -47,8 +51,10 @@ class PrismScene {
   /// Unsorted; grid runs of consecutive blocked cells are merged.
   void cast(world::Point o, world::Point d, double s_max, std::vector<PrismInterval>& out) const;
 
-  /// Number of convex static pieces (walls and obstacles).
+  /// Number of convex static pieces (walls, obstacles, grid rectangles).
   std::size_t piece_count() const { return pieces_.size(); }
+  /// Whether the grid is walked cell by cell (too many rectangles).
+  bool walks_grid() const { return has_grid_; }
 
  private:
   struct Piece {

@@ -52,8 +52,10 @@ class SimCamera {
   /// The optical frame (x right, y down, z forward) in the world for a base pose.
   Eigen::Isometry3d world_from_camera(const world::Pose2& base) const;
 
-  /// Renders at base pose `base`, time `time`. Adds N(0, depth_noise²) to each
-  /// valid depth when `rng` is given (noise-free otherwise). With pitch 0 one
+  /// Renders at base pose `base`, time `time`. Adds zero-mean noise of σ =
+  /// depth_noise to each valid depth when `rng` is given (noise-free
+  /// otherwise; one draw from rng per frame seeds the per-pixel stream; the
+  /// noise is a sum of four uniforms, close to Gaussian, cut at 3.46σ). With pitch 0 one
   /// floor ray is cast per column and each row's hit follows from the
   /// heights; with pitch a floor ray is cast per pixel (slower, exact).
   CameraRender render(const world::Pose2& base, double time, std::mt19937_64* rng = nullptr) const;

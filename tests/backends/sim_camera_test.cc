@@ -134,6 +134,26 @@ TEST(SimCamera, OccupancyGridCellsAreColumns) {
   EXPECT_NEAR(p.x(), 4.95, 1e-6);
 }
 
+TEST(SimCamera, GridRectanglesAndGridWalkAgree) {
+  // The lab's blocked cells as merged rectangles (the default) and walked
+  // cell by cell: the same depth image from several poses.
+  Scenario s = load_scenario_or_throw(testing::source_path("examples/scenarios/lab_paper.yaml"));
+  s.instances.clear();
+  PrismScene pieces(s.map, s.heights), walk(s.map, s.heights, 0);
+  EXPECT_FALSE(pieces.walks_grid());
+  EXPECT_TRUE(walk.walks_grid());
+  EXPECT_LT(pieces.piece_count(), 64u);
+  SimCamera a(s.camera, pieces), b(s.camera, walk);
+  for (world::Pose2 p : {world::Pose2{1, 1, 0}, world::Pose2{4, 3.5, 2.0},
+                         world::Pose2{8, 5.6, -1.2}, world::Pose2{2.2, 2.4, 0.7}}) {
+    CameraRender ra = a.render(p, 0), rb = b.render(p, 0);
+    int differ = 0;
+    for (std::size_t i = 0; i < ra.frame.depth.size(); ++i)
+      differ += std::abs(ra.frame.depth[i] - rb.frame.depth[i]) > 1e-4;
+    EXPECT_EQ(differ, 0) << p.x << ", " << p.y;
+  }
+}
+
 TEST(SimCamera, AnObjectBehindAWallGivesNoBox) {
   Scenario s = scenario_from_text(scenario_header() +
                                   "objects:\n  - {id: hidden, class: can, position: [6, 3]}\n");
@@ -275,33 +295,40 @@ TEST(SimCamera, DepthNoiseHasTheConfiguredSigma) {
   EXPECT_NEAR(std::sqrt(sum2 / n), 0.02, 0.001);
 }
 
-/// Time per frame of the shipped scenarios' start views (printed; the
-/// figure in the README comes from this test).
+/// Time per frame of the shipped scenarios while driving and turning
+/// (printed; the figures of runtime/backends/README.md come from this test).
+/// Pitch 0 casts a floor ray per column; a pitched camera one per pixel.
 TEST(SimCameraTiming, FrameTime) {
-  for (const char* name : {"hospital_paper", "lab_paper", "hospital_busy"}) {
-    Scenario s = load_scenario_or_throw(
-        testing::source_path(std::string("examples/scenarios/") + name + ".yaml"));
-    KinematicBackend k(std::move(s));
-    k.command({0.5, 0, 0.4});
-    int frames = 0;
-    double total = 0;
-    for (int i = 0; i < 200; ++i) {
-      auto t0 = std::chrono::steady_clock::now();
-      std::optional<perception::Frame> f = k.capture();
-      auto t1 = std::chrono::steady_clock::now();
-      if (f) {
-        total += std::chrono::duration<double, std::milli>(t1 - t0).count();
-        ++frames;
+  for (const char* name : {"hospital_paper", "lab_paper", "hospital_busy"})
+    for (double pitch : {0.0, 10.0}) {
+      Scenario s = load_scenario_or_throw(
+          testing::source_path(std::string("examples/scenarios/") + name + ".yaml"));
+      s.camera.pitch_deg = pitch;
+      KinematicBackend k(std::move(s));
+      k.command({0.5, 0, 0.4});
+      int frames = 0;
+      double total = 0, render = 0;
+      for (int i = 0; i < (pitch == 0 ? 200 : 40); ++i) {
+        auto t0 = std::chrono::steady_clock::now();
+        std::optional<perception::Frame> f = k.capture();
+        auto t1 = std::chrono::steady_clock::now();
+        if (f) {
+          total += std::chrono::duration<double, std::milli>(t1 - t0).count();
+          ++frames;
+          auto t2 = std::chrono::steady_clock::now();
+          CameraRender r = k.render_now();
+          auto t3 = std::chrono::steady_clock::now();
+          render += std::chrono::duration<double, std::milli>(t3 - t2).count();
+        }
+        k.step(0.05);
       }
-      k.step(0.05);
+      ASSERT_GT(frames, 0);
+      std::printf(
+          "[ timing ] %s, pitch %g deg: %d frames of 320x240, %.3f ms per frame "
+          "(render + depth noise + detector), %.3f ms the noise-free render alone\n",
+          name, pitch, frames, total / frames, render / frames);
+      EXPECT_LT(total / frames, pitch == 0 ? 50.0 : 500.0);
     }
-    ASSERT_GT(frames, 0);
-    std::printf(
-        "[ timing ] %s: %d frames of 320x240, %.3f ms per frame (render + noise + "
-        "detector)\n",
-        name, frames, total / frames);
-    EXPECT_LT(total / frames, 50.0);
-  }
 }
 
 }  // namespace
