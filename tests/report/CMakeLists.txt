@@ -1,0 +1,1 @@
+# The report browser test (headless Chromium) is registered here.
