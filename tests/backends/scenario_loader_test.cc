@@ -193,7 +193,9 @@ TEST(ScenarioLoader, BadRouteModeNamesTheModes) {
   std::string e = errors_of(scenario_header() +
                             "objects:\n  - {id: p, class: person, position: [1, 1], route: "
                             "{waypoints: [[2, 2]], mode: forever}}\n");
-  EXPECT_NE(e.find("route mode 'forever' is not a mode; modes are loop, once"), std::string::npos)
+  EXPECT_NE(e.find("bad.yaml:5:81: error: object 'p' route mode 'forever' is not a mode; modes are "
+                   "loop, once"),
+            std::string::npos)
       << e;
 }
 
