@@ -14,3 +14,8 @@ target_compile_definitions(bench_ltl PRIVATE
 add_executable(bench_planner planner_bench.cc)
 target_link_libraries(bench_planner PRIVATE vrpc_planner vrpc_spec vrpc_world)
 target_compile_definitions(bench_planner PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bench_perception: the per-frame perception pipeline on a rendered 320×240
+# frame and DBSCAN on 50k points (see bench/bench_perception.cc).
+add_executable(bench_perception bench_perception.cc)
+target_link_libraries(bench_perception PRIVATE vrpc_perception)

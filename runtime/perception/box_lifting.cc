@@ -20,6 +20,22 @@ BoxPoints lift_box(const Frame& frame, const DetectionBox& box, const LiftingCon
   if (config.max_samples > 0 && pixels > config.max_samples)
     stride =
         static_cast<int>(std::ceil(std::sqrt(static_cast<double>(pixels) / config.max_samples)));
+  if (config.target_spacing > 0) {
+    // Median depth of the box from a sparse grid of about 100 pixels.
+    const int s = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(pixels) / 100)));
+    std::vector<float> depths;
+    for (int v = y0 + s / 2; v < y1; v += s)
+      for (int u = x0 + s / 2; u < x1; u += s)
+        if (valid_depth(k, frame.depth_at(u, v))) depths.push_back(frame.depth_at(u, v));
+    if (!depths.empty()) {
+      std::nth_element(depths.begin(), depths.begin() + depths.size() / 2, depths.end());
+      const double median = depths[depths.size() / 2];
+      const int by_spacing = static_cast<int>(std::lround(config.target_spacing * k.fx / median));
+      const int by_min = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(pixels) /
+                                                                std::max(1, config.min_samples))));
+      stride = std::max(stride, std::min(by_spacing, by_min));
+    }
+  }
   out.stride = stride;
   // Start the grid at the box's centre modulo the stride so the sampled set is
   // symmetric about the box centre.

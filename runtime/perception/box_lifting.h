@@ -19,6 +19,14 @@ struct LiftingConfig {
   /// sampled on a regular grid with stride ceil(sqrt(pixels / max_samples)),
   /// which bounds the cost of clustering a near, large box. 0: every pixel.
   int max_samples = 2500;
+  /// Metres: the stride also grows so that neighbouring samples are about this
+  /// far apart at the box's median depth (stride ≈ target_spacing · fx / depth);
+  /// clustering cost grows with the points per DBSCAN neighbourhood, and a
+  /// near object needs no millimetre sampling. 0: off.
+  double target_spacing = 0.03;
+  /// The target spacing never cuts a box below this many sampled pixels (small
+  /// boxes, such as a can's, keep every pixel).
+  int min_samples = 400;
 };
 
 /// The points of one box.
@@ -29,7 +37,9 @@ struct BoxPoints {
 };
 
 /// Lifts the pixels of `box` (clamped to the image) that have a valid depth
-/// by the pinhole model and maps them to the world by `frame.world_from_camera`;
+/// by the pinhole model (sampled with the stride above; the median depth comes
+/// from a sparse pre-pass over the box) and maps them to the world by
+/// `frame.world_from_camera`;
 /// drops points below `config.floor_z` or above `config.max_z`. Deterministic.
 BoxPoints lift_box(const Frame& frame, const DetectionBox& box, const LiftingConfig& config = {});
 

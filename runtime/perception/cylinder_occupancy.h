@@ -17,8 +17,8 @@ struct CylinderConfig {
   /// the axis is at most radius + margin, metres.
   double margin = 0.02;
   double search_radius = 0.4;  ///< candidate centres lie within this square half-size of the seed
-  double coarse_step = 0.02;   ///< grid step of the first search pass, metres
-  double fine_step = 0.005;    ///< grid step of the refinement around the best coarse centre
+  double coarse_step = 0.04;   ///< grid step of the first search pass, metres
+  double fine_step = 0.005;    ///< grid step of the last refinement pass, metres
 };
 
 /// The chosen cylinder.
@@ -33,11 +33,11 @@ struct CylinderFit {
 /// Places an upright cylinder (radius, height from z = 0) at the candidate
 /// centre that holds the most of `points` (frac = n / N). Candidates: a grid
 /// of `coarse_step` over the square of half-size `search_radius` around `seed`
-/// (normally the cluster centroid's floor projection), then a grid of
-/// `fine_step` around the best coarse candidate. Points are binned at
-/// fine_step / 2 in the floor plane before counting, so the cost is
-/// (candidates × occupied bins), independent of N. With no points the result
-/// is `seed` with n = N = 0.
+/// (normally the cluster centroid's floor projection), then grids 4× finer
+/// over ±(previous step) around the best so far, down to `fine_step`. Each
+/// pass counts the points binned at half its step in the floor plane, so the
+/// cost is (candidates × occupied bins), nearly independent of N. With no
+/// points the result is `seed` with n = N = 0.
 ///
 /// Ties (equal n): without a `viewpoint`, the candidate nearest `seed`. With
 /// the camera's floor position as `viewpoint`, the candidate farthest from it

@@ -7,11 +7,12 @@
 namespace vrpc::perception {
 namespace {
 
-/// nanoflann's dataset adaptor over a vector of Eigen points.
+/// nanoflann's dataset adaptor over packed float coordinates (x0 y0 z0 x1 ...):
+/// floats halve the tree's memory traffic; centimetre-scale eps needs no more.
 struct PointsAdaptor {
-  const std::vector<Eigen::Vector3d>& pts;
-  std::size_t kdtree_get_point_count() const { return pts.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return pts[i][static_cast<int>(d)]; }
+  const std::vector<float>& xyz;
+  std::size_t kdtree_get_point_count() const { return xyz.size() / 3; }
+  float kdtree_get_pt(std::size_t i, std::size_t d) const { return xyz[3 * i + d]; }
   template <class Box>
   bool kdtree_get_bbox(Box&) const {
     return false;
@@ -19,7 +20,7 @@ struct PointsAdaptor {
 };
 
 using KdTree =
-    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PointsAdaptor>,
+    nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>,
                                         PointsAdaptor, 3, std::uint32_t>;
 
 }  // namespace
@@ -42,15 +43,19 @@ Clustering dbscan(const std::vector<Eigen::Vector3d>& points, const DbscanConfig
   const std::size_t n = points.size();
   out.labels.assign(n, kUnvisited);
   if (n == 0) return out;
-  PointsAdaptor adaptor{points};
+  // Coordinates relative to the first point keep float precision for far clouds.
+  std::vector<float> xyz(3 * n);
+  for (std::size_t i = 0; i < n; ++i)
+    for (int d = 0; d < 3; ++d) xyz[3 * i + d] = static_cast<float>(points[i][d] - points[0][d]);
+  PointsAdaptor adaptor{xyz};
   KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
-  const double r2 = config.eps * config.eps;
+  const float r2 = static_cast<float>(config.eps * config.eps);
   nanoflann::SearchParams params(32, 0.0f, /*sorted=*/false);
-  std::vector<std::pair<std::uint32_t, double>> hits;
+  std::vector<std::pair<std::uint32_t, float>> hits;
   std::vector<std::uint32_t> queue;
   auto neighbours = [&](std::size_t i) {
     hits.clear();
-    tree.radiusSearch(points[i].data(), r2, hits, params);
+    tree.radiusSearch(&xyz[3 * i], r2, hits, params);
     return hits.size();
   };
   for (std::size_t i = 0; i < n; ++i) {

@@ -29,8 +29,9 @@ struct Clustering {
 /// are visited in input order, so cluster k is the one whose lowest-index core
 /// point comes k-th, and a border point reachable from two clusters belongs to
 /// the lower-numbered one. Neighbourhoods come from a nanoflann k-d tree
-/// (one radius query per point). Throws std::invalid_argument for eps <= 0 or
-/// min_pts < 1.
+/// (one radius query per point) over single-precision coordinates relative to
+/// the first point, so distances within ~1e-6 of eps may go either way. Throws
+/// std::invalid_argument for eps <= 0 or min_pts < 1.
 Clustering dbscan(const std::vector<Eigen::Vector3d>& points, const DbscanConfig& config = {});
 
 }  // namespace vrpc::perception

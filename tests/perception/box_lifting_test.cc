@@ -40,6 +40,7 @@ TEST(BoxLifting, PointsLieOnTheObjectAndFloorIsDropped) {
   ASSERT_EQ(f.boxes.size(), 1u);
   LiftingConfig config;
   config.max_samples = 0;
+  config.target_spacing = 0;
   const BoxPoints bp = lift_box(f, f.boxes[0], config);
   EXPECT_EQ(bp.stride, 1);
   ASSERT_GT(bp.points.size(), 50u);
@@ -69,6 +70,22 @@ TEST(BoxLifting, LargeBoxesAreSampledWithAStride) {
   EXPECT_LE(bp.sampled, 2000);
   EXPECT_GT(bp.sampled, 1500);
   for (const auto& p : bp.points) EXPECT_NEAR(p.x(), 2.0, 1e-6);
+}
+
+TEST(BoxLifting, NearBoxesAreSampledAtTheTargetSpacing) {
+  SyntheticScene scene;
+  scene.cylinders.push_back({"person", {1.5, 0}, 0.2, 0, 1.7});
+  const Frame f = render(scene, camera_pose({0, 0, 1.0}, 0.0, 0.2), 0.0);
+  ASSERT_EQ(f.boxes.size(), 1u);
+  LiftingConfig config;
+  config.max_samples = 0;
+  config.target_spacing = 0.03;
+  const BoxPoints bp = lift_box(f, f.boxes[0], config);
+  // Median depth about 1.3 m: stride floor(0.03 · 277 / 1.3) = 6.
+  EXPECT_GE(bp.stride, 5);
+  EXPECT_LE(bp.stride, 7);
+  config.target_spacing = 0;
+  EXPECT_EQ(lift_box(f, f.boxes[0], config).stride, 1);
 }
 
 TEST(BoxLifting, BoxOutsideTheImageIsEmpty) {

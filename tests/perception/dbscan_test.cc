@@ -7,14 +7,24 @@
 namespace vrpc::perception {
 namespace {
 
-/// Textbook DBSCAN with brute-force neighbourhoods, the same visiting order.
+/// Textbook DBSCAN with brute-force neighbourhoods, the same visiting order
+/// and the same single-precision distances (relative to the first point).
 std::vector<int> brute_force_dbscan(const std::vector<Eigen::Vector3d>& pts, double eps,
                                     int min_pts) {
   const int n = static_cast<int>(pts.size());
+  std::vector<Eigen::Vector3f> f;
+  for (const auto& p : pts) f.push_back((p - pts[0]).cast<float>());
+  const float r2 = static_cast<float>(eps * eps);
   auto region = [&](int i) {
     std::vector<int> out;
-    for (int j = 0; j < n; ++j)
-      if ((pts[i] - pts[j]).squaredNorm() < eps * eps) out.push_back(j);
+    for (int j = 0; j < n; ++j) {
+      float d2 = 0;
+      for (int d = 0; d < 3; ++d) {
+        const float diff = f[i][d] - f[j][d];
+        d2 += diff * diff;
+      }
+      if (d2 < r2) out.push_back(j);
+    }
     return out;
   };
   std::vector<int> label(n, -2);
