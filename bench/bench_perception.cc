@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -28,6 +29,14 @@ using Clock = std::chrono::steady_clock;
 
 double ms_since(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+/// This thread's CPU time, ms (less sensitive than wall time to other
+/// processes on a shared machine).
+double cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
 }
 
 double quantile(std::vector<double> v, double q) {
@@ -102,12 +111,14 @@ int main(int argc, char** argv) {
   std::vector<PriorInstance> priors = {{"doctor", "doctor", {3.2, 0.9}, 1.0, true, 1.2},
                                        {"can_b", "can", {3.8, -0.2}, 0.5, false, 0.06}};
   Perception p({}, priors);
-  std::vector<double> total, lift, cluster, hull, cyl, track, world;
+  std::vector<double> cpu, total, lift, cluster, hull, cyl, track, world;
   std::size_t boxes = 0, points = 0, observations = 0;
   for (int i = 0; i < frames; ++i) {
     Frame f = rendered[i % rendered.size()];
     f.time = 0.1 * i;
+    const double c0 = cpu_ms();
     const PerceptionResult r = p.process(f);
+    cpu.push_back(cpu_ms() - c0);
     boxes += f.boxes.size();
     observations += r.observations.size();
     for (const auto& o : r.observations) points += o.box_points;
@@ -131,23 +142,33 @@ int main(int argc, char** argv) {
   row("track", track);
   row("world", world);
   row("total", total);
+  row("total_cpu", cpu);
   const double med = quantile(total, 0.5), p95 = quantile(total, 0.95);
-  std::printf("target total < 10 ms: median %s, p95 %s (%.1f observations/frame)\n\n",
-              med < 10 ? "met" : "NOT met", p95 < 10 ? "met" : "NOT met",
-              static_cast<double>(observations) / frames);
+  std::printf(
+      "(stages: wall time from PerceptionResult::timings; total_cpu: this thread's CPU time)\n");
+  const double cmed = quantile(cpu, 0.5), cp95 = quantile(cpu, 0.95);
+  std::printf(
+      "target total < 10 ms: wall median %s, wall p95 %s; cpu median %s, cpu p95 %s (%.1f "
+      "observations/frame)\n\n",
+      med < 10 ? "met" : "NOT met", p95 < 10 ? "met" : "NOT met", cmed < 10 ? "met" : "NOT met",
+      cp95 < 10 ? "met" : "NOT met", static_cast<double>(observations) / frames);
 
   // 2. DBSCAN on 50k points: (a) a full lifted depth frame (floor, walls,
   // people), (b) 10 Gaussian blobs plus uniform noise.
-  std::printf("DBSCAN (nanoflann k-d tree), best of 5 runs\n");
-  std::printf("%-34s %7s %7s %8s %9s %9s | %s\n", "cloud", "points", "eps", "clusters", "dbscan_ms",
-              "hulls_ms", "target");
+  std::printf(
+      "DBSCAN (nanoflann k-d tree), best of 5 runs; hulls: centroid + hull of the 10 largest "
+      "clusters\n");
+  std::printf("%-34s %7s %6s %8s %8s %9s %9s %9s | %s\n", "cloud", "points", "eps", "nbrs/pt",
+              "clusters", "dbscan_ms", "cpu_ms", "hulls_ms", "target");
   auto run = [](const char* name, const std::vector<Eigen::Vector3d>& pts, DbscanConfig dc) {
-    double best = 1e18, best_hull = 1e18;
+    double best = 1e18, best_cpu = 1e18, best_hull = 1e18;
     Clustering cl;
     for (int k = 0; k < 5; ++k) {
       auto t0 = Clock::now();
+      const double c0 = cpu_ms();
       cl = dbscan(pts, dc);
       best = std::min(best, ms_since(t0));
+      best_cpu = std::min(best_cpu, cpu_ms() - c0);
       // Hull + centroid of the 10 largest clusters.
       std::vector<int> order(cl.cluster_count());
       for (int c = 0; c < cl.cluster_count(); ++c) order[c] = c;
@@ -158,8 +179,9 @@ int main(int argc, char** argv) {
       for (int c : order) (void)summarize_cluster(pts, cl.labels, c, true);
       best_hull = std::min(best_hull, ms_since(t0));
     }
-    std::printf("%-34s %7zu %7.3f %8d %9.1f %9.2f | %s\n", name, pts.size(), dc.eps,
-                cl.cluster_count(), best, best_hull,
+    std::printf("%-34s %7zu %6.3f %8.1f %8d %9.1f %9.1f %9.2f | %s\n", name, pts.size(), dc.eps,
+                static_cast<double>(cl.neighbour_visits) / pts.size(), cl.cluster_count(), best,
+                best_cpu, best_hull,
                 best < 65 ? "~65 ms met" : (best < 100 ? "~65 ms roughly met" : "~65 ms NOT met"));
   };
   {
@@ -177,6 +199,7 @@ int main(int argc, char** argv) {
     std::shuffle(pts.begin(), pts.end(), rng);
     pts.resize(std::min<std::size_t>(pts.size(), 50000));
     run("depth frame (floor, walls, people)", pts, {0.05, 10});
+    run("depth frame (floor, walls, people)", pts, {0.03, 10});
   }
   {
     std::mt19937 rng(11);

@@ -23,6 +23,21 @@ using KdTree =
     nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, PointsAdaptor>,
                                         PointsAdaptor, 3, std::uint32_t>;
 
+/// nanoflann result set that keeps only the indices within the radius.
+struct IndexCollector {
+  using DistanceType = float;
+  using IndexType = std::uint32_t;
+  std::vector<std::uint32_t>& out;
+  float radius;
+  std::size_t size() const { return out.size(); }
+  bool full() const { return true; }
+  bool addPoint(float dist, std::uint32_t index) {
+    if (dist < radius) out.push_back(index);
+    return true;
+  }
+  float worstDist() const { return radius; }
+};
+
 }  // namespace
 
 int Clustering::largest() const {
@@ -50,12 +65,14 @@ Clustering dbscan(const std::vector<Eigen::Vector3d>& points, const DbscanConfig
   PointsAdaptor adaptor{xyz};
   KdTree tree(3, adaptor, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   const float r2 = static_cast<float>(config.eps * config.eps);
-  nanoflann::SearchParams params(32, 0.0f, /*sorted=*/false);
-  std::vector<std::pair<std::uint32_t, float>> hits;
+  const nanoflann::SearchParams params(32, 0.0f, /*sorted=*/false);
+  std::vector<std::uint32_t> hits;
   std::vector<std::uint32_t> queue;
   auto neighbours = [&](std::size_t i) {
     hits.clear();
-    tree.radiusSearch(&xyz[3 * i], r2, hits, params);
+    IndexCollector collect{hits, r2};
+    tree.findNeighbors(collect, &xyz[3 * i], params);
+    out.neighbour_visits += static_cast<long>(hits.size());
     return hits.size();
   };
   for (std::size_t i = 0; i < n; ++i) {
@@ -69,7 +86,7 @@ Clustering dbscan(const std::vector<Eigen::Vector3d>& points, const DbscanConfig
     out.labels[i] = c;
     ++out.sizes[c];
     queue.clear();
-    for (const auto& h : hits) queue.push_back(h.first);
+    queue.insert(queue.end(), hits.begin(), hits.end());
     for (std::size_t q = 0; q < queue.size(); ++q) {
       const std::uint32_t j = queue[q];
       if (out.labels[j] == kNoise) {  // border point
@@ -81,8 +98,8 @@ Clustering dbscan(const std::vector<Eigen::Vector3d>& points, const DbscanConfig
       out.labels[j] = c;
       ++out.sizes[c];
       if (neighbours(j) >= static_cast<std::size_t>(config.min_pts))
-        for (const auto& h : hits)
-          if (out.labels[h.first] < 0) queue.push_back(h.first);
+        for (const std::uint32_t h : hits)
+          if (out.labels[h] < 0) queue.push_back(h);
     }
   }
   return out;

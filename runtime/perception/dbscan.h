@@ -19,6 +19,9 @@ inline constexpr int kNoise = -1;
 struct Clustering {
   std::vector<int> labels;  ///< per input point: cluster index in [0, cluster_count) or kNoise
   std::vector<int> sizes;   ///< per cluster: number of points
+  /// Neighbours reported by all radius queries together (the cost driver:
+  /// about n × mean neighbourhood size).
+  long neighbour_visits = 0;
   int cluster_count() const { return static_cast<int>(sizes.size()); }
   /// The index of the cluster with the most points (ties: the lower index), or
   /// -1 when there is none.
