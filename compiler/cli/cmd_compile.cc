@@ -1,14 +1,14 @@
 // vrpc compile SPEC [--map M] -o BUNDLE [--seed N] [--time-limit S]
 // [--iterations K] [--param NAME=VALUE]...: plan the mission and write its
 // bundle.
-#include <unistd.h>
-
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
 
 #include "compiler/cli/cli.h"
+#include "compiler/common/progress.h"
 #include "compiler/pipeline/compile.h"
 
 namespace vrpc::cli {
@@ -39,25 +39,31 @@ int run_compile(const CompileCliOptions& o, const GlobalOptions& g) {
     return kError;
   }
   opts.termination = {o.iterations, o.time_limit};
-  const bool tty = !o.quiet && ::isatty(STDERR_FILENO);
+  ProgressBar bar("planning", !o.quiet && ProgressBar::stderr_is_terminal());
   pipeline::Progress progress;
-  if (tty)
-    progress = [](const planner::PlannerStats& s, double best) {
-      std::fprintf(stderr, "\r  planning: %llu iterations, %.1f s, best cost %s   ",
-                   static_cast<unsigned long long>(s.iterations), s.seconds,
-                   std::isinf(best) ? "-" : (std::to_string(best).substr(0, 6) + " m").c_str());
-      std::fflush(stderr);
+  if (bar.enabled())
+    progress = [&](const planner::PlannerStats& s, double best) {
+      // Done when either budget runs out: iterations or the time limit.
+      double f = std::max(static_cast<double>(s.iterations) / static_cast<double>(o.iterations),
+                          s.seconds / o.time_limit);
+      char detail[96];
+      std::snprintf(detail, sizeof detail, "%llu it, %.1f s, best %s",
+                    static_cast<unsigned long long>(s.iterations), s.seconds,
+                    std::isinf(best) ? "-" : (std::to_string(best).substr(0, 6) + " m").c_str());
+      bar.update(f, detail);
     };
   pipeline::CompileResult r = pipeline::compile(opts, progress);
-  if (tty) std::fprintf(stderr, "\r%70s\r", "");
+  bar.finish();
   print_diagnostics(r.diags, g);
   switch (r.outcome) {
-    case pipeline::Outcome::kError: return kError;
+    case pipeline::Outcome::kError:
+      return kError;
     case pipeline::Outcome::kNoPlan:
       std::cerr << "vrpc: " << o.spec << ": no plan (" << planner::to_string(r.status)
                 << "): " << r.explanation << '\n';
       return kNegative;
-    case pipeline::Outcome::kBundle: break;
+    case pipeline::Outcome::kBundle:
+      break;
   }
   try {
     bundle::write_bundle(o.output, *r.bundle);
@@ -68,9 +74,9 @@ int run_compile(const CompileCliOptions& o, const GlobalOptions& g) {
   const bundle::Bundle& b = *r.bundle;
   std::ostringstream ss;
   ss.precision(4);
-  ss << "vrpc: " << o.spec << ": plan found (" << b.planner.status << "), cost "
-     << b.lasso.cost << " m (prefix " << b.lasso.prefix_cost << " m + " << b.lasso.beta
-     << " x suffix " << b.lasso.suffix_cost << " m), " << b.subgoals.size() << " subgoals, "
+  ss << "vrpc: " << o.spec << ": plan found (" << b.planner.status << "), cost " << b.lasso.cost
+     << " m (prefix " << b.lasso.prefix_cost << " m + " << b.lasso.beta << " x suffix "
+     << b.lasso.suffix_cost << " m), " << b.subgoals.size() << " subgoals, "
      << static_cast<long long>(b.planner.stats.at("iterations")) << " iterations in "
      << b.planner.stats.at("seconds") << " s\n  bundle written to " << o.output << '\n';
   std::cout << ss.str();
@@ -88,9 +94,10 @@ Action register_compile(CLI::App& app, const GlobalOptions& g) {
   app.add_option("--time-limit", o->time_limit, "Planning time limit, seconds")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--iterations", o->iterations, "Planning iterations (the plan is a function "
-                                                "of seed and iterations when the time limit "
-                                                "does not cut in)")
+  app.add_option("--iterations", o->iterations,
+                 "Planning iterations (the plan is a function "
+                 "of seed and iterations when the time limit "
+                 "does not cut in)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--param", o->params, "Planner parameter NAME=VALUE (repeatable)");

@@ -1,11 +1,12 @@
-// vrpc nba (FILE.mission | --formula 'φ') [--format text|dot|hoa]: print the
-// Büchi automaton of a task.
+// vrpc nba (FILE.mission | --formula 'φ') [--format text|dot|hoa|svg|png]:
+// print the Büchi automaton of a task (svg and png through graphviz's dot).
 #include "compiler/automata/dot.h"
 #include "compiler/automata/hoa.h"
 #include "compiler/automata/text.h"
 #include "compiler/automata/translate.h"
 #include "compiler/cli/cli.h"
 #include "compiler/ltl/print.h"
+#include "compiler/report/graphviz.h"
 
 namespace vrpc::cli {
 
@@ -54,7 +55,14 @@ int run_nba(const NbaOptions& o, const GlobalOptions& g) {
     text = automata::to_hoa(nba, name);
   else if (o.format == "dot")
     text = automata::to_dot(nba, name);
-  else
+  else if (o.format == "svg" || o.format == "png") {
+    try {
+      text = report::run_dot(automata::to_dot(nba, name), o.format);
+    } catch (const report::DotError& e) {
+      print_error(e.what());
+      return kError;
+    }
+  } else
     text = automata::to_text(nba);
   return write_output(o.output, text) ? kOk : kError;
 }
@@ -66,12 +74,14 @@ Action register_nba(CLI::App& app, const GlobalOptions& g) {
   add_task_options(app, o->task);
   app.add_option("--hoa", o->hoa, "Read an automaton (HOA v1, Büchi) instead of translating");
   app.add_option("--format", o->format, "Output format")
-      ->check(CLI::IsMember({"text", "dot", "hoa"}))
+      ->check(CLI::IsMember({"text", "dot", "hoa", "svg", "png"}))
       ->capture_default_str();
   app.add_option("-o,--output", o->output, "Write to this file (atomically) instead of stdout");
   app.add_flag("--no-simplify", o->no_simplify, "Do not rewrite the formula before translation");
   app.add_flag("--no-reduce", o->no_reduce, "Do not reduce the automaton after translation");
-  app.footer("Exit: 0 success, 2 an error. `dot -Tsvg` renders the DOT output.");
+  app.footer(
+      "svg and png are drawn by graphviz's `dot` (on PATH); png is binary (use -o or a pipe).\n"
+      "Exit: 0 success, 2 an error.");
   return [o, &g] { return run_nba(*o, g); };
 }
 
