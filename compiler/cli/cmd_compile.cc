@@ -56,14 +56,12 @@ int run_compile(const CompileCliOptions& o, const GlobalOptions& g) {
   bar.finish();
   print_diagnostics(r.diags, g);
   switch (r.outcome) {
-    case pipeline::Outcome::kError:
-      return kError;
+    case pipeline::Outcome::kError: return kError;
     case pipeline::Outcome::kNoPlan:
       std::cerr << "vrpc: " << o.spec << ": no plan (" << planner::to_string(r.status)
                 << "): " << r.explanation << '\n';
       return kNegative;
-    case pipeline::Outcome::kBundle:
-      break;
+    case pipeline::Outcome::kBundle: break;
   }
   try {
     bundle::write_bundle(o.output, *r.bundle);
@@ -74,9 +72,9 @@ int run_compile(const CompileCliOptions& o, const GlobalOptions& g) {
   const bundle::Bundle& b = *r.bundle;
   std::ostringstream ss;
   ss.precision(4);
-  ss << "vrpc: " << o.spec << ": plan found (" << b.planner.status << "), cost " << b.lasso.cost
-     << " m (prefix " << b.lasso.prefix_cost << " m + " << b.lasso.beta << " x suffix "
-     << b.lasso.suffix_cost << " m), " << b.subgoals.size() << " subgoals, "
+  ss << "vrpc: " << o.spec << ": plan found (" << b.planner.status << "), cost "
+     << b.lasso.cost << " m (prefix " << b.lasso.prefix_cost << " m + " << b.lasso.beta
+     << " x suffix " << b.lasso.suffix_cost << " m), " << b.subgoals.size() << " subgoals, "
      << static_cast<long long>(b.planner.stats.at("iterations")) << " iterations in "
      << b.planner.stats.at("seconds") << " s\n  bundle written to " << o.output << '\n';
   std::cout << ss.str();
@@ -94,10 +92,9 @@ Action register_compile(CLI::App& app, const GlobalOptions& g) {
   app.add_option("--time-limit", o->time_limit, "Planning time limit, seconds")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  app.add_option("--iterations", o->iterations,
-                 "Planning iterations (the plan is a function "
-                 "of seed and iterations when the time limit "
-                 "does not cut in)")
+  app.add_option("--iterations", o->iterations, "Planning iterations (the plan is a function "
+                                                "of seed and iterations when the time limit "
+                                                "does not cut in)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   app.add_option("--param", o->params, "Planner parameter NAME=VALUE (repeatable)");
