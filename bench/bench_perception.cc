@@ -182,7 +182,8 @@ int main(int argc, char** argv) {
     std::printf("%-34s %7zu %6.3f %8.1f %8d %9.1f %9.1f %9.2f | %s\n", name, pts.size(), dc.eps,
                 static_cast<double>(cl.neighbour_visits) / pts.size(), cl.cluster_count(), best,
                 best_cpu, best_hull,
-                best < 65 ? "~65 ms met" : (best < 100 ? "~65 ms roughly met" : "~65 ms NOT met"));
+                best_cpu < 65 ? "cpu ~65 ms met"
+                              : (best_cpu < 100 ? "cpu ~65 ms roughly met" : "cpu ~65 ms NOT met"));
   };
   {
     SyntheticScene s = scene_at(0);
