@@ -71,11 +71,10 @@ TEST(PaperScenarios, LabWaterAndBagAreNotSeenOnTheWayToDAndC) {
   EXPECT_EQ(in_a.count("bag"), 1u);
 }
 
-TEST(PaperScenarios, HospitalCanAIsSeenFromTheStartAndTheDoctorIsInC) {
+TEST(PaperScenarios, HospitalDoctorIsInCAndCanAIsSeenLeavingC) {
   KinematicBackend k(shipped("hospital_paper"));
-  EXPECT_EQ(seen_now(k).count("can"), 1u);  // a, 5 m ahead in the corridor
+  EXPECT_EQ(seen_now(k).count("can"), 0u);  // both cans beyond range from the start
   // Room B (through its door) has no doctor; room C has.
-  // Around can a (6, 1.5) on the corridor's north side.
   drive_to(k, {4.0, 2.4});
   drive_to(k, {9.0, 2.4});
   drive_to(k, {9.0, 4.5});
@@ -89,8 +88,11 @@ TEST(PaperScenarios, HospitalCanAIsSeenFromTheStartAndTheDoctorIsInC) {
   EXPECT_EQ(in_b.count("doctor"), 0u);
   drive_to(k, {9.0, 2.4});
   drive_to(k, {15.0, 2.4});
-  std::set<std::string> seen = drive_to(k, {15.0, 4.0});
+  std::set<std::string> seen = drive_to(k, {15.0, 4.5});
   EXPECT_EQ(seen.count("doctor"), 1u);
+  // Back out of C through its door: can a below it is in view.
+  seen = drive_to(k, {15.0, 2.6});
+  EXPECT_EQ(seen.count("can"), 1u);
 }
 
 TEST(PaperScenarios, HospitalBusyPeopleStayInTheCorridor) {

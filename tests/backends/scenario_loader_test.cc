@@ -42,8 +42,9 @@ TEST(ScenarioLoader, HospitalPaperContents) {
   ASSERT_TRUE(a);
   EXPECT_FALSE(a->from_map);
   EXPECT_EQ(a->object_class, "can");
-  EXPECT_LT(world::distance(a->position, s.start.position()),
-            world::distance(s.find("b")->position, s.start.position()));
+  // Leaving room C by its door (15, 3) for a can, a is nearer than the map's b.
+  EXPECT_TRUE(world::contains(s.map.find_region("D")->polygon, a->position));
+  EXPECT_LT(world::distance(a->position, {15, 3}), world::distance(s.find("b")->position, {15, 3}));
   EXPECT_FALSE(s.find("nurse_1")->moved);
   EXPECT_DOUBLE_EQ(s.start.x, 1.0);
   EXPECT_DOUBLE_EQ(s.start.y, 1.5);
