@@ -29,6 +29,9 @@ struct Observation {
   Eigen::Vector2d velocity = Eigen::Vector2d::Zero();  ///< floor-plane velocity, m/s
   int point_count = 0;  ///< points of the object cluster (the box's largest)
   int box_points = 0;   ///< N: points lifted from the box (floor dropped)
+  /// The world-model instance the track is bound to after this frame's update
+  /// (empty: none yet, e.g. a track not yet confirmed).
+  std::string instance_id;
 };
 
 }  // namespace vrpc::perception

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
+#include <string>
 
 #include "runtime/perception/cluster_summary.h"
 
@@ -35,6 +37,15 @@ bool Perception::is_person(const std::string& object_class) const {
 
 PerceptionResult Perception::process(const Frame& frame) {
   const auto t_start = Clock::now();
+  const CameraIntrinsics& k = frame.intrinsics;
+  if (k.width <= 0 || k.height <= 0 || !(k.fx > 0) || !(k.fy > 0) ||
+      frame.depth.size() != static_cast<std::size_t>(k.width) * k.height)
+    throw std::invalid_argument("perception: frame at t=" + std::to_string(frame.time) + " has " +
+                                std::to_string(frame.depth.size()) + " depth values for a " +
+                                std::to_string(k.width) + "x" + std::to_string(k.height) +
+                                " image (fx " + std::to_string(k.fx) + ", fy " +
+                                std::to_string(k.fy) + "); expected width*height values and " +
+                                "positive sizes and focal lengths");
   PerceptionResult out;
   StageTimings& tm = out.timings;
   const Eigen::Vector3d camera = frame.world_from_camera.translation();
@@ -112,6 +123,8 @@ PerceptionResult Perception::process(const Frame& frame) {
 
   t0 = Clock::now();
   out.changes = world_.update(frame, out.observations);
+  for (Observation& o : out.observations)
+    if (const Instance* in = world_.instance_of_track(o.track_id)) o.instance_id = in->info.id;
   tm.world_us = us_since(t0);
   tm.total_us = us_since(t_start);
   return out;

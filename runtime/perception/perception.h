@@ -64,7 +64,8 @@ class Perception {
   /// A pipeline with these parameters and the map's instances.
   explicit Perception(const PerceptionConfig& config = {}, std::vector<PriorInstance> priors = {});
 
-  /// Processes one frame.
+  /// Processes one frame. Throws std::invalid_argument when the depth image
+  /// does not have width × height values or the intrinsics are not positive.
   PerceptionResult process(const Frame& frame);
 
   /// Whether `object_class` is one of the configured person classes.

@@ -43,6 +43,11 @@ const Instance* WorldModel::find(const std::string& id) const {
   return nullptr;
 }
 
+const Instance* WorldModel::instance_of_track(int track_id) const {
+  const auto it = track_to_instance_.find(track_id);
+  return it == track_to_instance_.end() ? nullptr : &instances_[it->second];
+}
+
 bool WorldModel::expected_visible(const Frame& frame, const PriorInstance& instance) const {
   const Eigen::Vector3d p(instance.position.x(), instance.position.y(), instance.height);
   const auto proj = project(frame, p);

@@ -104,6 +104,9 @@ class WorldModel {
   /// The instance with this id, or nullptr.
   const Instance* find(const std::string& id) const;
 
+  /// The instance a track is bound to, or nullptr.
+  const Instance* instance_of_track(int track_id) const;
+
   /// Whether the instance's checked point should be visible in `frame`
   /// (in the image, within range, not occluded).
   bool expected_visible(const Frame& frame, const PriorInstance& instance) const;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
 
 #include "runtime/perception/synthetic_scene.h"
@@ -87,6 +88,53 @@ TEST(Perception, PipelineOnARenderedRoom) {
   EXPECT_EQ(kinds.count("can_b"), 0u);
   EXPECT_EQ(kinds.count("doctor"), 0u);
   EXPECT_EQ(p.world().instances().size(), 5u);
+  // Observations name the instance their track is bound to.
+  room.at(2.5);
+  const PerceptionResult last = p.process(render(room.scene, cam, 2.5));
+  std::map<std::string, std::string> instance_of;  // by class and x (rounded)
+  for (const Observation& o : last.observations)
+    instance_of[o.object_class + "@" + std::to_string(std::lround(o.raw_position.x()))] =
+        o.instance_id;
+  EXPECT_EQ(instance_of["doctor@4"], "doctor");  // x = 3.5
+  EXPECT_EQ(instance_of["can@4"], "can_b");
+  EXPECT_EQ(instance_of["can@2"], "can#3");
+  EXPECT_EQ(instance_of["person@5"], "person#1");
+}
+
+TEST(Perception, AOneFrameFalsePositiveMakesNoInstance) {
+  SyntheticScene scene;
+  scene.cylinders.push_back({"bag", {2.5, 0.3}, 0.15, 0, 0.4});
+  Perception p;
+  const Eigen::Isometry3d cam = camera_pose({0, 0, 1.0}, 0.0, 0.2);
+  const PerceptionResult first = p.process(render(scene, cam, 0.0));
+  ASSERT_EQ(first.observations.size(), 1u);
+  EXPECT_TRUE(first.changes.empty());
+  EXPECT_TRUE(first.observations[0].instance_id.empty());
+  // The bag is gone in the next frames: no instance was ever made.
+  for (int i = 1; i < 10; ++i) EXPECT_TRUE(p.process(render({}, cam, 0.1 * i)).changes.empty());
+  EXPECT_TRUE(p.world().instances().empty());
+  // Three frames in a row do make one.
+  std::vector<WorldChange> changes;
+  for (int i = 10; i < 13; ++i) {
+    const auto r = p.process(render(scene, cam, 0.1 * i));
+    changes.insert(changes.end(), r.changes.begin(), r.changes.end());
+  }
+  ASSERT_EQ(changes.size(), 1u);
+  EXPECT_EQ(changes[0].id, "bag#1");
+  EXPECT_EQ(changes[0].kind, ChangeKind::kNew);
+}
+
+TEST(Perception, MalformedFrameThrowsNamingTheSizes) {
+  Frame f;
+  f.depth.resize(100);
+  Perception p;
+  try {
+    p.process(f);
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("100 depth values for a 320x240 image"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Perception, LowScoresEmptyBoxesAndDuplicatesAreDropped) {
