@@ -14,7 +14,11 @@ PACKAGES=(
   # planner / world / runtime / locomotion / vision (ARCHITECTURE.md)
   libeigen3-dev libompl-dev libcgal-dev libfcl-dev libopencv-dev libpcl-dev
   coinor-libipopt-dev liburdfdom-dev libmujoco-dev libosmesa6-dev libegl-dev libnanoflann-dev
+  # report browser test (headless Chromium driven by Playwright, tests/report/browser/)
+  chromium nodejs
 )
+# npm comes with NodeSource's nodejs; Debian's nodejs needs the npm package.
+command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

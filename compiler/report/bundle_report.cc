@@ -141,6 +141,8 @@ std::string subgoal_table(const bundle::Bundle& b) {
     std::vector<std::string> targets, edges;
     for (const bundle::Target& x : g.targets) targets.push_back(target_text(x));
     for (auto [s, d] : g.edges) edges.push_back(std::to_string(s) + "&rarr;" + std::to_string(d));
+    if (edges.empty())  // a hold step: the cycle stays in `from`
+      edges.push_back(std::to_string(g.from) + "&rarr;" + std::to_string(g.to) + " (hold)");
     double len = 0;
     for (std::size_t i = 1; i < g.path.size(); ++i)
       len += std::hypot(g.path[i].x - g.path[i - 1].x, g.path[i].y - g.path[i - 1].y);
