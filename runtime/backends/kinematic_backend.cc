@@ -8,6 +8,11 @@
 namespace vrpc::backends {
 namespace {
 
+/// Clearance the base keeps when it stops at contact, metres: moves are
+/// blocked within half of it, so that sliding along a contact or backing
+/// away stays free despite the rounding of the collision checks.
+constexpr double kContactGap = 1e-3;
+
 double finite_or_zero(double v) {
   return std::isfinite(v) ? v : 0.0;
 }
@@ -68,9 +73,15 @@ bool KinematicBackend::touches_object(world::Point p) const {
   return object_clearance(p) <= world_.footprint_radius();
 }
 
-bool KinematicBackend::blocked_move(world::Point a, world::Point b) const {
-  if (!(a == b) && !world_.is_motion_free(a, b)) return true;
-  double r = world_.footprint_radius();
+bool KinematicBackend::blocked_move(world::Point a, world::Point b, double margin) const {
+  double r = world_.footprint_radius() + margin;
+  const world::Box2& bounds = scenario_.map.bounds;
+  if (b.x - r < bounds.min.x || b.x + r > bounds.max.x || b.y - r < bounds.min.y ||
+      b.y + r > bounds.max.y)
+    return true;
+  if (a == b ? world_.collision().disk_collides(b, r)
+             : world_.collision().capsule_collides(a, b, r))
+    return true;
   for (const SimInstance& si : scenario_.instances) {
     if (!si.solid || !si.present_at(time_)) continue;
     world::Point c = si.position_at(time_);
@@ -107,12 +118,16 @@ StepStatus KinematicBackend::step(double dt) {
     world::Point from = pose_.position();
     world::Point to{from.x + (c * vx - s * vy) * h, from.y + (s * vx + c * vy) * h};
     time_ += h;  // objects where they are at the end of the sub-step
-    if (!(to == from) && blocked_move(from, to)) {
-      // Stop at contact: the largest free fraction of the move (bisection).
+    if (!(to == from) &&
+        (status == StepStatus::kBlocked || blocked_move(from, to, 0.5 * kContactGap))) {
+      // Stop just short of contact: the largest fraction of the move that
+      // keeps kContactGap of clearance (bisection). Once blocked, the rest
+      // of the step only turns.
       double lo = 0, hi = 1;
-      for (int it = 0; it < 24; ++it) {
+      if (status == StepStatus::kBlocked) hi = 0;
+      for (int it = 0; it < 24 && hi > 0; ++it) {
         double mid = 0.5 * (lo + hi);
-        if (blocked_move(from, world::lerp(from, to, mid)))
+        if (blocked_move(from, world::lerp(from, to, mid), kContactGap))
           hi = mid;
         else
           lo = mid;

@@ -51,7 +51,8 @@ class KinematicBackend : public Backend {
   /// toward the held command within max_accel / max_yaw_accel, the pose is
   /// integrated, and a move whose footprint would touch a wall, an
   /// obstacle, a blocked cell, the bounds or a solid object (closer than
-  /// before) stops at contact: the planar velocity drops to 0, the rest of
+  /// before) stops at contact (1 mm short of it, so that sliding along or
+  /// backing away stays free): the planar velocity drops to 0, the rest of
   /// the step only turns, and kBlocked is returned.
   StepStatus step(double dt) override;
   /// A frame when the camera is due (it runs at camera.rate from t = 0):
@@ -82,7 +83,7 @@ class KinematicBackend : public Backend {
  private:
   void place_objects();
   double object_clearance(world::Point p) const;
-  bool blocked_move(world::Point a, world::Point b) const;
+  bool blocked_move(world::Point a, world::Point b, double margin) const;
 
   Scenario scenario_;
   world::World world_;

@@ -82,16 +82,56 @@ TEST(KinematicBackend, StopsAtAWallAndReportsBlocked) {
   for (int i = 0; i < 500 && st == StepStatus::kOk; ++i) st = k.step(0.02);
   ASSERT_EQ(st, StepStatus::kBlocked);
   // The wall's face is x = 5; the footprint radius 0.35.
-  EXPECT_NEAR(k.pose().x, 5.0 - 0.35, 1e-3);
+  EXPECT_NEAR(k.pose().x, 5.0 - 0.35 - 0.75e-3, 0.26e-3);  // 0.5-1 mm short of contact
   EXPECT_LE(k.pose().x, 5.0 - 0.35);
   EXPECT_DOUBLE_EQ(k.velocity().vx, 0);
   // Still commanded forward: stays blocked and does not move into the wall.
   EXPECT_EQ(k.step(0.1), StepStatus::kBlocked);
   EXPECT_LE(k.pose().x, 5.0 - 0.35);
+  // Sliding along the wall is free (the base stops just short of contact).
+  k.command({0, 0.4, 0});
+  EXPECT_EQ(run_for(k, 0.5), StepStatus::kOk);
+  EXPECT_GT(k.pose().y, 3.1);
+  // So is turning on the spot.
+  k.command({0, 0, 1.0});
+  EXPECT_EQ(run_for(k, 0.5), StepStatus::kOk);
   // Backing off is free.
   k.command({-0.5, 0, 0});
   EXPECT_EQ(run_for(k, 0.5), StepStatus::kOk);
   EXPECT_LT(k.pose().x, 4.6);
+}
+
+TEST(KinematicBackend, AtACornerSlidingAndBackingAwayStayFree) {
+  const char* map = R"(format: vrpc-map
+version: 1
+name: corner
+bounds: {min: [0, 0], max: [10, 6]}
+obstacles:
+  - {name: block, polygon: [[5, 3], [6, 3], [6, 5], [5, 5]]}
+start: {x: 3, y: 1.6, yaw: 0.6}
+)";
+  world::Point corner{5, 3};
+  for (double yaw : {0.5, 0.6, 0.7}) {
+    Scenario s = scenario_from_text(scenario_header(), map);
+    s.start.yaw = yaw;
+    KinematicBackend k(std::move(s));
+    k.command({1.0, 0, 0});
+    ASSERT_EQ(run_for(k, 5.0), StepStatus::kBlocked) << yaw;
+    world::Point p = k.pose().position();
+    double d = world::distance(p, corner);
+    ASSERT_NEAR(d, 0.35 + 0.75e-3, 0.26e-3) << yaw;
+    // Every body-frame direction that does not approach the corner is free.
+    for (int i = 0; i < 24; ++i) {
+      double a = i * M_PI / 12;
+      world::Point dir{std::cos(k.pose().yaw + a), std::sin(k.pose().yaw + a)};
+      if (world::dot(dir, p - corner) < 0) continue;
+      Scenario t = scenario_from_text(scenario_header(), map);
+      t.start = k.pose();
+      KinematicBackend m(std::move(t));
+      m.command({0.2 * std::cos(a), 0.2 * std::sin(a), 0});
+      EXPECT_EQ(m.step(0.05), StepStatus::kOk) << yaw << " " << a;
+    }
+  }
 }
 
 TEST(KinematicBackend, TheBoundsBlock) {
@@ -101,7 +141,7 @@ TEST(KinematicBackend, TheBoundsBlock) {
   KinematicBackend k(std::move(s));
   k.command({1.0, 0, 0});
   EXPECT_EQ(run_for(k, 3.0), StepStatus::kBlocked);
-  EXPECT_NEAR(k.pose().x, 0.35, 1e-3);
+  EXPECT_NEAR(k.pose().x, 0.35 + 0.75e-3, 0.26e-3);
 }
 
 TEST(KinematicBackend, APersonBlocks) {
@@ -111,10 +151,11 @@ TEST(KinematicBackend, APersonBlocks) {
   KinematicBackend k(std::move(s));
   k.command({1.0, 0, 0});
   EXPECT_EQ(run_for(k, 4.0), StepStatus::kBlocked);
-  EXPECT_NEAR(k.pose().x, 3 - 0.22 - 0.35, 1e-3);
+  EXPECT_NEAR(k.pose().x, 3 - 0.22 - 0.35 - 0.75e-3, 0.26e-3);
   EXPECT_EQ(k.step(0.1), StepStatus::kBlocked);
-  EXPECT_NEAR(k.pose().x, 3 - 0.22 - 0.35, 1e-3);
-  EXPECT_TRUE(k.touches_object({k.pose().x + 0.01, 3}));
+  EXPECT_NEAR(k.pose().x, 3 - 0.22 - 0.35 - 0.75e-3, 0.26e-3);
+  EXPECT_TRUE(k.touches_object({k.pose().x + 0.0011, 3}));
+  EXPECT_FALSE(k.touches_object(k.pose().position()));
 }
 
 TEST(KinematicBackend, ANonSolidObjectDoesNotBlock) {
