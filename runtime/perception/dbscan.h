@@ -22,6 +22,7 @@ struct Clustering {
   /// Neighbours reported by all radius queries together (the cost driver:
   /// about n × mean neighbourhood size).
   long neighbour_visits = 0;
+  /// Number of clusters.
   int cluster_count() const { return static_cast<int>(sizes.size()); }
   /// The index of the cluster with the most points (ties: the lower index), or
   /// -1 when there is none.

@@ -137,6 +137,24 @@ TEST(Perception, MalformedFrameThrowsNamingTheSizes) {
   }
 }
 
+// A person with her back near a wall: the box also holds wall points, which
+// must not pull the cylinder.
+TEST(Perception, PersonInFrontOfAWall) {
+  for (double gap : {0.1, 0.2, 0.35, 0.6}) {
+    SyntheticScene scene;
+    const Eigen::Vector2d truth(3.0, 0.2);
+    scene.cylinders.push_back({"nurse", truth, 0.2, 0, 1.7});
+    scene.boxes.push_back({"", {truth.x() + 0.2 + gap, -3, 0}, {truth.x() + 0.4 + gap, 3, 2.5}});
+    RenderOptions opt;
+    opt.depth_noise = 0.005;
+    opt.box_padding = 6;
+    Perception p;
+    const PerceptionResult r = p.process(render(scene, camera_pose({0, 0, 1.0}, 0.0, 0.2), 0, opt));
+    ASSERT_EQ(r.observations.size(), 1u);
+    EXPECT_LT((r.observations[0].raw_position.head<2>() - truth).norm(), 0.05) << "gap " << gap;
+  }
+}
+
 TEST(Perception, LowScoresEmptyBoxesAndDuplicatesAreDropped) {
   SyntheticScene scene;
   scene.cylinders.push_back({"can", {2.0, 0.0}, 0.05, 0, 0.3});
