@@ -6,6 +6,7 @@
 #include <string>
 
 #include "runtime/perception/cluster_summary.h"
+#include "runtime/perception/perception_params.h"
 
 namespace vrpc::perception {
 namespace {
@@ -28,7 +29,9 @@ double median_range(const std::vector<Eigen::Vector3d>& pts, const Eigen::Vector
 }  // namespace
 
 Perception::Perception(const PerceptionConfig& config, std::vector<PriorInstance> priors)
-    : config_(config), tracker_(config.tracker), world_(std::move(priors), config.world) {}
+    : config_((validate(config), config)),
+      tracker_(config.tracker),
+      world_(std::move(priors), config.world) {}
 
 bool Perception::is_person(const std::string& object_class) const {
   return std::find(config_.person_classes.begin(), config_.person_classes.end(), object_class) !=

@@ -61,7 +61,9 @@ struct PerceptionResult {
 /// in non-decreasing time.
 class Perception {
  public:
-  /// A pipeline with these parameters and the map's instances.
+  /// A pipeline with these parameters and the map's instances. Throws
+  /// std::invalid_argument for a parameter out of its declared range
+  /// (perception_params.h) or a duplicate instance id.
   explicit Perception(const PerceptionConfig& config = {}, std::vector<PriorInstance> priors = {});
 
   /// Processes one frame. Throws std::invalid_argument when the depth image
