@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <random>
 
 #include "runtime/perception/synthetic_scene.h"
 
@@ -135,6 +136,43 @@ TEST(Perception, MalformedFrameThrowsNamingTheSizes) {
     EXPECT_NE(std::string(e.what()).find("100 depth values for a 320x240 image"), std::string::npos)
         << e.what();
   }
+}
+
+// The robot walks and its head jitters (2 cm, 1 degree per frame): a static
+// person is jitter, not motion; a walking one is moving.
+TEST(Perception, RobotJitterIsNotMotion) {
+  std::mt19937 rng(77);
+  std::normal_distribution<double> shake(0, 1.0);
+  const Eigen::Vector2d doctor(5.0, 1.0);
+  Perception p;
+  int doctor_moving = 0, walker_moving = 0, frames = 0;
+  double worst = 0;
+  for (int i = 0; i < 40; ++i) {
+    const double t = 0.1 * i;
+    SyntheticScene scene;
+    scene.cylinders.push_back({"doctor", doctor, 0.2, 0, 1.75});
+    scene.cylinders.push_back({"patient", {5.5, -1.5 + 0.6 * t}, 0.2, 0, 1.7});
+    const Eigen::Vector3d eye(0.4 * t + 0.02 * shake(rng), 0.02 * shake(rng), 1.0);
+    const double yaw = 0.0175 * shake(rng), pitch = 0.2 + 0.0175 * shake(rng);
+    RenderOptions opt;
+    opt.depth_noise = 0.01;
+    opt.seed = 500 + i;
+    const PerceptionResult r = p.process(render(scene, camera_pose(eye, yaw, pitch), t, opt));
+    ASSERT_EQ(r.observations.size(), 2u) << "frame " << i;
+    if (i < 10) continue;
+    ++frames;
+    for (const Observation& o : r.observations) {
+      if (o.object_class == "doctor") {
+        doctor_moving += o.moving;
+        worst = std::max(worst, (o.position.head<2>() - doctor).norm());
+      } else {
+        walker_moving += o.moving;
+      }
+    }
+  }
+  EXPECT_EQ(doctor_moving, 0);
+  EXPECT_EQ(walker_moving, frames);
+  EXPECT_LT(worst, 0.05);
 }
 
 // A person with her back near a wall: the box also holds wall points, which
