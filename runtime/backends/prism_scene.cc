@@ -106,57 +106,98 @@ void PrismScene::add_polygon(const world::Polygon& poly, double height) {
   }
 }
 
+bool PrismScene::cast_piece(const Piece& p, world::Point o, world::Point d, double s_max,
+                            PrismInterval& out) const {
+  world::Point oc = p.centre - o;
+  double along = world::dot(oc, d);
+  double perp = world::cross(d, oc);
+  if (std::abs(perp) > p.radius || along + p.radius < 0 || along - p.radius > s_max) return false;
+  double s0 = -kInf, s1 = kInf;
+  for (std::size_t i = 0; i < p.vertices.size(); ++i) {
+    const world::Point n = p.normals[i];
+    double denom = world::dot(n, d);
+    double num = world::dot(n, p.vertices[i] - o);  // inside: dot(n, x - v) <= 0
+    if (denom == 0) {
+      if (num < 0) return false;
+    } else if (denom < 0) {
+      s0 = std::max(s0, num / denom);
+    } else {
+      s1 = std::min(s1, num / denom);
+    }
+    if (s0 > s1) return false;
+  }
+  if (s1 <= 0 || s0 > s_max) return false;
+  out = {std::max(s0, 0.0), s1, p.height, -1};
+  return true;
+}
+
+bool PrismScene::cast_object(const PlacedObject& ob, world::Point o, world::Point d,
+                             PrismInterval& out) const {
+  const Shape& sh = ob.shape;
+  double s0, s1;
+  if (sh.kind == Shape::kCylinder) {
+    world::Point oc = ob.position - o;
+    double b = world::dot(oc, d);
+    double perp = world::cross(d, oc);
+    double disc = sh.radius * sh.radius - perp * perp;
+    if (disc < 0) return false;
+    double h = std::sqrt(disc);
+    s0 = b - h, s1 = b + h;
+  } else {
+    // The box's own frame: rotate the ray by -yaw about its centre.
+    double c = std::cos(sh.yaw), s = std::sin(sh.yaw);
+    world::Point rel = o - ob.position;
+    world::Point lo{c * rel.x + s * rel.y, -s * rel.x + c * rel.y};
+    world::Point ld{c * d.x + s * d.y, -s * d.x + c * d.y};
+    s0 = -kInf, s1 = kInf;
+    if (!clip_slab(lo.x, ld.x, -0.5 * sh.size_x, 0.5 * sh.size_x, s0, s1)) return false;
+    if (!clip_slab(lo.y, ld.y, -0.5 * sh.size_y, 0.5 * sh.size_y, s0, s1)) return false;
+  }
+  if (s1 <= 0) return false;
+  out = {std::max(s0, 0.0), s1, sh.height, ob.index};
+  return true;
+}
+
 void PrismScene::cast(world::Point o, world::Point d, double s_max,
                       std::vector<PrismInterval>& out) const {
-  for (const Piece& p : pieces_) {
-    world::Point oc = p.centre - o;
-    double along = world::dot(oc, d);
-    double perp = world::cross(d, oc);
-    if (std::abs(perp) > p.radius || along + p.radius < 0 || along - p.radius > s_max) continue;
-    double s0 = -kInf, s1 = kInf;
-    bool hit = true;
-    for (std::size_t i = 0; i < p.vertices.size() && hit; ++i) {
-      const world::Point n = p.normals[i];
-      double denom = world::dot(n, d);
-      double num = world::dot(n, p.vertices[i] - o);  // inside: dot(n, x - v) <= 0
-      if (denom == 0) {
-        if (num < 0) hit = false;
-      } else if (denom < 0) {
-        s0 = std::max(s0, num / denom);
-      } else {
-        s1 = std::min(s1, num / denom);
-      }
-      if (s0 > s1) hit = false;
-    }
-    if (!hit || s1 <= 0 || s0 > s_max) continue;
-    out.push_back({std::max(s0, 0.0), s1, p.height, -1});
-  }
+  PrismInterval iv;
+  for (const Piece& p : pieces_)
+    if (cast_piece(p, o, d, s_max, iv)) out.push_back(iv);
   if (has_grid_) cast_grid(o, d, s_max, out);
-  for (const PlacedObject& ob : objects_) {
-    const Shape& sh = ob.shape;
-    if (sh.kind == Shape::kCylinder) {
-      world::Point oc = ob.position - o;
-      double b = world::dot(oc, d);
-      double perp = world::cross(d, oc);
-      double disc = sh.radius * sh.radius - perp * perp;
-      if (disc < 0) continue;
-      double h = std::sqrt(disc);
-      double s0 = b - h, s1 = b + h;
-      if (s1 <= 0) continue;
-      out.push_back({std::max(s0, 0.0), s1, sh.height, ob.index});
-    } else {
-      // The box's own frame: rotate the ray by -yaw about its centre.
-      double c = std::cos(sh.yaw), s = std::sin(sh.yaw);
-      world::Point rel = o - ob.position;
-      world::Point lo{c * rel.x + s * rel.y, -s * rel.x + c * rel.y};
-      world::Point ld{c * d.x + s * d.y, -s * d.x + c * d.y};
-      double s0 = -kInf, s1 = kInf;
-      if (!clip_slab(lo.x, ld.x, -0.5 * sh.size_x, 0.5 * sh.size_x, s0, s1)) continue;
-      if (!clip_slab(lo.y, ld.y, -0.5 * sh.size_y, 0.5 * sh.size_y, s0, s1)) continue;
-      if (s1 <= 0) continue;
-      out.push_back({std::max(s0, 0.0), s1, sh.height, ob.index});
-    }
-  }
+  for (const PlacedObject& ob : objects_)
+    if (cast_object(ob, o, d, iv)) out.push_back(iv);
+}
+
+void PrismScene::cast(world::Point o, world::Point d, double s_max, const Candidates& only,
+                      std::vector<PrismInterval>& out) const {
+  PrismInterval iv;
+  for (int i : only.pieces)
+    if (cast_piece(pieces_[i], o, d, s_max, iv)) out.push_back(iv);
+  if (has_grid_) cast_grid(o, d, s_max, out);
+  for (int j : only.objects)
+    if (cast_object(objects_[j], o, d, iv)) out.push_back(iv);
+}
+
+void PrismScene::candidates(world::Point o, double theta0, double theta1, double s_max,
+                            Candidates& out) const {
+  out.pieces.clear();
+  out.objects.clear();
+  double mid = theta0 + 0.5 * std::remainder(theta1 - theta0, 2 * M_PI);
+  double half = 0.5 * std::abs(std::remainder(theta1 - theta0, 2 * M_PI));
+  auto in_wedge = [&](world::Point c, double r, double reach) {
+    world::Point oc = c - o;
+    double dist = world::norm(oc);
+    if (dist <= r) return true;
+    if (dist - r > reach) return false;
+    double off = std::abs(std::remainder(std::atan2(oc.y, oc.x) - mid, 2 * M_PI));
+    return off <= half + std::asin(r / dist) + 1e-9;
+  };
+  for (std::size_t i = 0; i < pieces_.size(); ++i)
+    if (in_wedge(pieces_[i].centre, pieces_[i].radius, s_max))
+      out.pieces.push_back(static_cast<int>(i));
+  for (std::size_t j = 0; j < objects_.size(); ++j)
+    if (in_wedge(objects_[j].position, objects_[j].shape.bounding_radius(), kInf))
+      out.objects.push_back(static_cast<int>(j));
 }
 
 void PrismScene::cast_grid(world::Point o, world::Point d, double s_max,

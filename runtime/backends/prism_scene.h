@@ -51,6 +51,20 @@ class PrismScene {
   /// Unsorted; grid runs of consecutive blocked cells are merged.
   void cast(world::Point o, world::Point d, double s_max, std::vector<PrismInterval>& out) const;
 
+  /// A subset of the prisms: indices of static pieces and of objects.
+  struct Candidates {
+    std::vector<int> pieces;   ///< into the static pieces
+    std::vector<int> objects;  ///< into objects()
+  };
+  /// The prisms that rays from o with headings in [theta0, theta1] (the
+  /// short way round) can meet: static pieces within s_max, objects at any
+  /// distance (as cast() does); a bounding-circle test.
+  void candidates(world::Point o, double theta0, double theta1, double s_max,
+                  Candidates& out) const;
+  /// cast() restricted to `only` (grid cells, when walked, are always cast).
+  void cast(world::Point o, world::Point d, double s_max, const Candidates& only,
+            std::vector<PrismInterval>& out) const;
+
   /// Number of convex static pieces (walls, obstacles, grid rectangles).
   std::size_t piece_count() const { return pieces_.size(); }
   /// Whether the grid is walked cell by cell (too many rectangles).
@@ -65,6 +79,10 @@ class PrismScene {
     double height = 0;
   };
   void add_polygon(const world::Polygon& poly, double height);
+  bool cast_piece(const Piece& p, world::Point o, world::Point d, double s_max,
+                  PrismInterval& out) const;
+  bool cast_object(const PlacedObject& ob, world::Point o, world::Point d,
+                   PrismInterval& out) const;
   void cast_grid(world::Point o, world::Point d, double s_max,
                  std::vector<PrismInterval>& out) const;
 

@@ -137,16 +137,36 @@ CameraRender SimCamera::render(const world::Pose2& base, double time, std::mt199
       }
     }
   } else {
-    for (int v = 0; v < h; ++v) {
-      double yn = (v + 0.5 - intr_.cy) / intr_.fy;
-      for (int u = 0; u < w; ++u) {
-        double xn = (u + 0.5 - intr_.cx) / intr_.fx;
+    // Per column, the rays' headings on the floor move monotonically from
+    // the top row to the bottom one while the rays point forward: the
+    // prisms that can matter are the ones in that wedge.
+    PrismScene::Candidates cands;
+    const Eigen::Vector3d fwd = r.col(2);
+    for (int u = 0; u < w; ++u) {
+      double xn = (u + 0.5 - intr_.cx) / intr_.fx;
+      Eigen::Vector3d top = r * Eigen::Vector3d(xn, (0.5 - intr_.cy) / intr_.fy, 1);
+      Eigen::Vector3d bottom = r * Eigen::Vector3d(xn, (h - 0.5 - intr_.cy) / intr_.fy, 1);
+      double fwd_norm = std::hypot(fwd.x(), fwd.y());
+      auto ahead = [&](const Eigen::Vector3d& d) {
+        return d.x() * fwd.x() + d.y() * fwd.y() > 1e-6 * fwd_norm;
+      };
+      bool wedge = fwd_norm > 1e-9 && ahead(top) && ahead(bottom);
+      if (wedge) {
+        double k_max = std::max(std::hypot(top.x(), top.y()), std::hypot(bottom.x(), bottom.y()));
+        scene_.candidates(origin, std::atan2(top.y(), top.x()), std::atan2(bottom.y(), bottom.x()),
+                          zmax * k_max * 1.0001, cands);
+      }
+      for (int v = 0; v < h; ++v) {
+        double yn = (v + 0.5 - intr_.cy) / intr_.fy;
         Eigen::Vector3d dir = r * Eigen::Vector3d(xn, yn, 1);
         double k = std::hypot(dir.x(), dir.y());
         ivs.clear();
         if (k > 1e-9) {
           world::Point d{dir.x() / k, dir.y() / k};
-          scene_.cast(origin, d, zmax * k * 1.0001, ivs);
+          if (wedge)
+            scene_.cast(origin, d, zmax * k * 1.0001, cands, ivs);
+          else
+            scene_.cast(origin, d, zmax * k * 1.0001, ivs);
           std::sort(ivs.begin(), ivs.end(), by_entry);
         }
         double inv_k = k > 1e-9 ? 1 / k : kInf;

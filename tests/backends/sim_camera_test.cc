@@ -154,6 +154,42 @@ TEST(SimCamera, GridRectanglesAndGridWalkAgree) {
   }
 }
 
+TEST(SimCamera, ColumnAndPerPixelCastingAgree) {
+  // A pitch of 1e-9 degrees takes the per-pixel path (with its wedge
+  // culling), pitch 0 the per-column one: the same depths, ids and views.
+  struct Case {
+    const char* scenario;
+    world::Pose2 pose;
+  };
+  for (const Case& c :
+       {Case{"hospital_paper", {13.0, 1.8, -0.3}}, Case{"hospital_paper", {15, 2.5, 1.6}},
+        Case{"hospital_busy", {8.0, 2.0, 3.1}}, Case{"lab_paper", {2.0, 3.2, -2.2}},
+        Case{"lab_paper", {7.0, 3.5, -1.0}}}) {
+    Scenario s = load_scenario_or_throw(
+        testing::source_path(std::string("examples/scenarios/") + c.scenario + ".yaml"));
+    s.start = c.pose;
+    Scenario t = s;
+    t.camera.pitch_deg = 1e-9;
+    KinematicBackend a(std::move(s)), b(std::move(t));
+    CameraRender ra = a.render_now(), rb = b.render_now();
+    int depth_differ = 0, id_differ = 0;
+    for (std::size_t i = 0; i < ra.frame.depth.size(); ++i) {
+      depth_differ += std::abs(ra.frame.depth[i] - rb.frame.depth[i]) > 1e-4;
+      id_differ += ra.object_at[i] != rb.object_at[i];
+    }
+    EXPECT_LE(depth_differ, 5) << c.scenario;  // rays grazing an edge may round either way
+    EXPECT_LE(id_differ, 5) << c.scenario;
+    ASSERT_EQ(ra.views.size(), rb.views.size()) << c.scenario;
+    for (std::size_t i = 0; i < ra.views.size(); ++i) {
+      EXPECT_NEAR(ra.views[i].visible_pixels, rb.views[i].visible_pixels, 5);
+      EXPECT_NEAR(ra.views[i].projected_pixels, rb.views[i].projected_pixels, 5);
+    }
+    int objects_seen = 0;
+    for (const TrueView& v : ra.views) objects_seen += v.visible_pixels > 0;
+    EXPECT_GT(objects_seen, 0) << c.scenario;
+  }
+}
+
 TEST(SimCamera, AnObjectBehindAWallGivesNoBox) {
   Scenario s = scenario_from_text(scenario_header() +
                                   "objects:\n  - {id: hidden, class: can, position: [6, 3]}\n");
