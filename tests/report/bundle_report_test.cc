@@ -99,12 +99,18 @@ TEST(ReportCommand, BadInputsExitTwoAndLeaveNoDirectory) {
   fs::remove_all(out);
   fs::path junk = fs::temp_directory_path() / ("vrpc-junk-" + std::to_string(::getpid()) + ".json");
   std::ofstream(junk) << "{\"format\": \"vrpc-bundle\", \"version\": 1,\n \"spec\": 3}\n";
+  fs::path badlog =
+      fs::temp_directory_path() / ("vrpc-bad-" + std::to_string(::getpid()) + ".jsonl");
+  std::ofstream(badlog)
+      << "{\"type\":\"run_start\",\"t\":0,\"format\":\"vrpc-run\",\"version\":1,"
+         "\"map\":\"maps/hospital.yaml\",\"nba_hoa\":\"\"}\n{\"type\":\"pose\",\"t\":1}\n";
   struct Case {
     std::string input, expect;
   } cases[] = {
       {"specs/hospital.mission", "vrpc: specs/hospital.mission:1:1: error:"},
       {junk.string(), "error: bundle field"},
       {"no/such/file.json", "vrpc: error:"},
+      {badlog.string(), ":2:1: error: event on line 2: field 'at' is missing"},
   };
   for (const Case& c : cases) {
     std::string err;
@@ -115,6 +121,7 @@ TEST(ReportCommand, BadInputsExitTwoAndLeaveNoDirectory) {
     EXPECT_FALSE(fs::exists(out)) << c.input;
   }
   fs::remove(junk);
+  fs::remove(badlog);
 }
 
 }  // namespace

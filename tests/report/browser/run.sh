@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The report browser test (ctest: report.browser). Compiles the paper's two
-# missions, writes their reports (and a run report from the sample event
-# log), opens them in headless Chromium through Playwright (playwright-core,
+# missions, runs them on their scenarios (kinematic backend), writes the
+# bundle and run reports (and those of the committed sample logs), opens them in headless Chromium through Playwright (playwright-core,
 # installed here with `npm ci` from the committed lockfile) and checks them;
 # screenshots go to WORK/screenshots.
 # Usage: run.sh VRPC WORK   (from the repository root)
@@ -30,10 +30,21 @@ for m in hospital lab; do
   "$vrpc" compile "specs/$m.mission" -q -o "$work/$m.bundle.json" --iterations 20000 >/dev/null
   "$vrpc" report "$work/$m.bundle.json" -q -o "$work/$m"
   args+=("bundle:$m:$work/$m")
+  # A live run on the paper's scenario (exit 1 = not completed still logs).
+  scenario="examples/scenarios/${m}_paper.yaml"
+  rm -f "$work/$m.run.jsonl"
+  if [ -f "$scenario" ]; then
+    "$vrpc" run "$work/$m.bundle.json" --scenario "$scenario" --log "$work/$m.run.jsonl" >/dev/null || true
+    if [ -s "$work/$m.run.jsonl" ]; then
+      "$vrpc" report "$work/$m.run.jsonl" --bundle "$work/$m.bundle.json" -q -o "$work/$m-run"
+      args+=("run:$m-run:$work/$m-run")
+    fi
+  fi
 done
+# The committed sample logs (docs/EVENTLOG.md), each with its bundle.
 for log in tests/report/data/*.run.jsonl; do
   [ -f "$log" ] || continue
-  name="$(basename "$log" .run.jsonl)-run"
+  name="sample-$(basename "$log" .run.jsonl)-run"
   bundle="${log%.run.jsonl}.bundle.json"
   extra=(); [ -f "$bundle" ] && extra=(--bundle "$bundle")
   "$vrpc" report "$log" "${extra[@]}" -q -o "$work/$name"
