@@ -125,6 +125,38 @@ TEST(Perception, AOneFrameFalsePositiveMakesNoInstance) {
   EXPECT_EQ(changes[0].kind, ChangeKind::kNew);
 }
 
+// Garbage in (NaN and infinite depths, boxes outside or inverted, unknown
+// classes, random poses): no crash, finite outputs, valid ids.
+TEST(Perception, RandomFramesDoNotBreakThePipeline) {
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u01(0, 1);
+  std::uniform_int_distribution<int> px(-50, 370);
+  const std::vector<std::string> classes = {"person", "can", "doctor", "bag", "zebra"};
+  Perception p({}, {{"can_b", "can", {2, 0}, 1.0, false, 0.1}});
+  for (int i = 0; i < 60; ++i) {
+    Frame f;
+    f.time = 0.1 * i;
+    f.world_from_camera =
+        camera_pose({4 * u01(rng), 4 * u01(rng), 0.5 + u01(rng)}, 6.3 * u01(rng), u01(rng) - 0.3);
+    f.depth.resize(320 * 240);
+    for (float& d : f.depth) {
+      const double r = u01(rng);
+      d = r < 0.02 ? NAN : r < 0.04 ? INFINITY : r < 0.1 ? 0.0f : static_cast<float>(10 * r);
+    }
+    for (int b = 0; b < 6; ++b)
+      f.boxes.push_back(
+          {classes[b % classes.size()], u01(rng), px(rng), px(rng), px(rng), px(rng)});
+    const PerceptionResult r = p.process(f);
+    for (const Observation& o : r.observations) {
+      EXPECT_TRUE(o.position.allFinite());
+      EXPECT_GT(o.track_id, 0);
+      EXPECT_GE(o.frac, 0);
+      EXPECT_LE(o.frac, 1);
+    }
+    for (const WorldChange& c : r.changes) EXPECT_TRUE(c.position.allFinite());
+  }
+}
+
 TEST(Perception, MalformedFrameThrowsNamingTheSizes) {
   Frame f;
   f.depth.resize(100);
