@@ -21,7 +21,8 @@ std::string errors_of(const std::string& text) {
 }
 
 TEST(ScenarioLoader, ShippedScenariosLoadWithoutDiagnostics) {
-  for (const char* name : {"hospital_paper", "lab_paper", "hospital_busy"}) {
+  for (const char* name : {"hospital_paper", "lab_paper", "hospital_busy", "hospital_doorway",
+                           "hospital_vanish", "hospital_noisy"}) {
     ScenarioParse p = load_scenario_file(
         testing::source_path(std::string("examples/scenarios/") + name + ".yaml"));
     EXPECT_EQ(render_to_string(p.diags), "") << name;
