@@ -216,6 +216,29 @@ TEST(ScenarioLoader, WrongFormatVersionAndMissingMap) {
   EXPECT_NE(e.find("error: the scenario needs a 'map'"), std::string::npos) << e;
 }
 
+TEST(ScenarioLoader, ErrorsOfTheMapAreReportedInTheMapFile) {
+  ScenarioParse p = load_scenario_file(
+      write_files("s.yaml", scenario_header(), "format: vrpc-map\nversion: 1\nbounds: 3\n"));
+  EXPECT_FALSE(p.scenario);
+  std::string e = render_to_string(p.diags);
+  EXPECT_NE(e.find("room.yaml:3:9: error: bounds must be a mapping"), std::string::npos) << e;
+  EXPECT_NE(e.find("s.yaml:3:6: error: the map 'room.yaml' has errors (reported above)"),
+            std::string::npos)
+      << e;
+}
+
+TEST(ScenarioLoader, AnAbsentInstanceHasNoPosition) {
+  std::string e = errors_of(scenario_header() +
+                            "instances:\n  - {id: can_1, absent: true, position: [1, 1]}\n");
+  EXPECT_NE(e.find("bad.yaml:5:31: error: instance 'can_1' is absent; 'position' means nothing "
+                   "for it"),
+            std::string::npos)
+      << e;
+  e = errors_of(scenario_header() + "instances:\n  - {id: can_1}\n  - {id: can_1}\n");
+  EXPECT_NE(e.find("bad.yaml:6:10: error: instance 'can_1' is listed twice"), std::string::npos)
+      << e;
+}
+
 TEST(ScenarioLoader, StartInCollisionAndVanishBeforeAppear) {
   std::string e = errors_of(scenario_header() + "robot:\n  start: {x: 5.1, y: 3}\n");
   EXPECT_NE(e.find("bad.yaml:5:10: error: robot start (5.1, 3) is in collision"), std::string::npos)
