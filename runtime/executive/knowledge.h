@@ -1,0 +1,77 @@
+// What the executive knows of the world during a run: the map's prior
+// instances, what perception added or found missing, when each instance was
+// last seen, and which regions have been searched. The observed label L(x)
+// is computed from it (the gate: only what is seen now counts).
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "runtime/executive/mission_model.h"
+
+namespace vrpc::executive {
+
+/// An instance the executive knows about.
+struct KnownInstance {
+  std::string id;             ///< map id, or a perception id for new ones (`can#2`)
+  std::string object_class;   ///< class
+  world::Point position;      ///< last known position
+  double radius = 1.0;        ///< interaction radius
+  bool prior = false;         ///< from the map
+  bool missing = false;       ///< looked for at its position and not found
+  double missing_since = -1;  ///< when the gate gave it up (sightings after it clear `missing`)
+  bool moving = false;        ///< perception's drift classification, last frame
+  double last_seen = -std::numeric_limits<double>::infinity();  ///< seconds; -inf: never
+};
+
+/// The executive's world knowledge.
+class Knowledge {
+ public:
+  /// Starts from the map's prior instances; every region unsearched.
+  explicit Knowledge(const MissionModel& mission);
+
+  /// All instances (missing ones included).
+  const std::vector<KnownInstance>& instances() const { return instances_; }
+  /// The instance with `id`, or null.
+  KnownInstance* find(const std::string& id);
+  const KnownInstance* find(const std::string& id) const;
+  /// Adds an instance perception found (radius: the map's radius of that
+  /// class if it has instances, else `default_radius`). Returns it.
+  KnownInstance& add(const std::string& id, const std::string& object_class, world::Point at,
+                     double default_radius = 0.8);
+
+  /// Whether proposition `prop` (an object one) may be satisfied by `inst`:
+  /// same class and its position satisfies the binding.
+  bool valid_for(int prop, const KnownInstance& inst) const;
+  /// Whether instance `inst` counts as observed at time t (seen within the
+  /// observation window and not missing).
+  bool observed(const KnownInstance& inst, double t) const {
+    return !inst.missing && inst.last_seen >= t - observe_window;
+  }
+
+  /// The observed label at x at time t: region propositions by position;
+  /// an object proposition when an observed valid instance is within its
+  /// interaction radius of x.
+  Letter observed_label(world::Point x, double t) const;
+  /// The label x would have if every non-missing instance were where it is
+  /// believed to be (the router's and the oracle's expectation).
+  Letter expected_label(world::Point x) const;
+
+  /// Region search bookkeeping (exploration).
+  bool searched(const std::string& region) const;
+  void mark_searched(const std::string& region);
+  /// The map's regions that satisfy `prop`'s binding somewhere (all regions
+  /// for an unbound object), unsearched ones only.
+  std::vector<const world::Region*> unsearched_regions_for(int prop) const;
+
+  /// Seconds an instance stays observed after its last sighting.
+  double observe_window = 0.6;
+
+ private:
+  const MissionModel& mission_;
+  std::vector<KnownInstance> instances_;
+  std::vector<std::string> searched_;
+};
+
+}  // namespace vrpc::executive
