@@ -4,7 +4,8 @@
 // (hover highlighting, layer toggles), and takes screenshots.
 //
 // Usage: node check.mjs SCREENSHOT_DIR KIND:NAME:DIR [KIND:NAME:DIR ...]
-//   KIND is "bundle" or "run"; NAME names the screenshots (NAME.png, NAME-map.png).
+//   KIND is "bundle" or "run"; NAME names the screenshots (NAME.png for the whole
+//   page, NAME-SECTION.png for its main sections).
 // Environment: CHROMIUM (default /usr/bin/chromium).
 import { chromium } from 'playwright-core';
 import { mkdirSync } from 'node:fs';
@@ -68,13 +69,13 @@ for (const spec of reports) {
   }
   for (const p of problems) fail(name, p);
   await page.screenshot({ path: resolve(shotDir, `${name}.png`), fullPage: true });
-  const mapSel = kind === 'bundle' ? '#map-section' : '#run-map-section';
-  if (await page.locator(mapSel).count()) {
-    await page.locator(mapSel).screenshot({ path: resolve(shotDir, `${name}-map.png`) });
-  }
-  const autSel = kind === 'bundle' ? '#automaton-section' : '#run-automaton-section';
-  if (await page.locator(autSel).count()) {
-    await page.locator(autSel).screenshot({ path: resolve(shotDir, `${name}-automaton.png`) });
+  // One picture per main section: NAME-SECTION.png.
+  const sections = kind === 'bundle'
+    ? { 'map-section': 'map', 'automaton-section': 'automaton', convergence: 'convergence' }
+    : { 'run-map-section': 'map', 'run-automaton-section': 'automaton', 'timeline-section': 'timeline' };
+  for (const [id, short] of Object.entries(sections)) {
+    if (await page.locator(`#${id}`).count())
+      await page.locator(`#${id}`).screenshot({ path: resolve(shotDir, `${name}-${short}.png`) });
   }
   console.log(`ok ${name} (${kind}): ${expected[kind].length} selectors, ${svgs.length} svgs, ` +
               `${problems.length} problems, ${Date.now() - t0} ms; screenshots in ${shotDir}`);

@@ -24,6 +24,7 @@ if ! cmp -s "$here/package-lock.json" "$work/package-lock.json" || [ ! -d "$work
     { echo "FAIL: npm ci in $work failed (is the npm registry reachable?)"; rm -f "$work/package-lock.json"; exit 1; }
 fi
 cp "$here/check.mjs" "$work/"
+rm -rf "$work/screenshots"
 t0=$(date +%s%N)
 args=()
 for m in hospital lab; do
