@@ -25,7 +25,7 @@ PrismScene::PrismScene(const world::Map& map, const SolidHeights& heights,
                        std::size_t max_grid_rectangles)
     : grid_height_(heights.grid) {
   for (const world::Wall& w : map.walls) add_polygon(w.polygon, heights.walls);
-  for (const world::Obstacle& o : map.obstacles) add_polygon(o.polygon, heights.obstacles);
+  for (const world::Obstacle& o : map.obstacles) add_polygon(o.polygon, heights.obstacle(o.name));
   if (map.occupancy) {
     const world::OccupancyGrid& g = *map.occupancy;
     // Blocked cells merged into rectangles: runs of a row, extended upward

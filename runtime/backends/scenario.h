@@ -11,6 +11,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "compiler/common/source.h"
@@ -127,8 +128,17 @@ struct DetectorModel {
 /// Heights of the map's solids for the camera (they are vertical prisms).
 struct SolidHeights {
   double walls = 2.5;      ///< metres
-  double obstacles = 0.8;  ///< metres
+  double obstacles = 0.8;  ///< metres, every obstacle not in `named`
   double grid = 2.5;       ///< metres, every blocked occupancy cell
+  /// Heights of single obstacles by their map name (e.g. {"bed_a", 0.6}).
+  std::vector<std::pair<std::string, double>> named;
+
+  /// The height of the obstacle called `name` (`obstacles` unless named).
+  double obstacle(const std::string& name) const {
+    for (const auto& [n, h] : named)
+      if (n == name) return h;
+    return obstacles;
+  }
 };
 
 /// A whole scenario.

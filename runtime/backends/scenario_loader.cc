@@ -216,11 +216,21 @@ void Loader::robot(const Field& f) {
 }
 
 void Loader::heights(const Field& f) {
-  std::optional<Fields> fs = fields(f.value, "heights", {"walls", "obstacles", "grid"});
+  std::optional<Fields> fs = fields(f.value, "heights", {"walls", "obstacles", "grid", "named"});
   if (!fs) return;
   number_field(*fs, "walls", "heights walls", sc_.heights.walls, true);
   number_field(*fs, "obstacles", "heights obstacles", sc_.heights.obstacles, true);
   number_field(*fs, "grid", "heights grid", sc_.heights.grid, true);
+  const Field* named = fs->get("named");
+  if (!named) return;
+  std::vector<std::string> names;
+  for (const world::Obstacle& o : sc_.map.obstacles)
+    if (!o.name.empty()) names.push_back(o.name);
+  std::optional<Fields> ns = fields(named->value, "heights named", names);
+  if (!ns) return;
+  for (const Field& e : ns->entries)
+    if (auto h = positive(e.value, "height of obstacle '" + e.key + "'"))
+      sc_.heights.named.emplace_back(e.key, *h);
 }
 
 void Loader::camera(const Field& f) {
@@ -561,6 +571,21 @@ void Loader::geometry_checks() {
       diags_.warning(file_, si.span, "instance-in-solid",
                      "instance '" + si.id + "' at (" + format_number(si.position.x) + ", " +
                          format_number(si.position.y) + ") is inside a wall or obstacle");
+    if (!si.route) continue;
+    world::Point at = si.position;
+    std::vector<world::Point> stops;
+    for (const Waypoint& wp : si.route->waypoints) stops.push_back(wp.position);
+    if (si.route->loop) stops.push_back(si.position);
+    for (world::Point p : stops) {
+      if (!(at == p) && w.collision().capsule_collides(at, p, si.shape.bounding_radius())) {
+        diags_.warning(file_, si.span, "route-through-solid",
+                       "the route of '" + si.id + "' from (" + format_number(at.x) + ", " +
+                           format_number(at.y) + ") to (" + format_number(p.x) + ", " +
+                           format_number(p.y) + ") passes through a wall or obstacle");
+        break;
+      }
+      at = p;
+    }
   }
 }
 

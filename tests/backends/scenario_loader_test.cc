@@ -239,6 +239,42 @@ TEST(ScenarioLoader, AnAbsentInstanceHasNoPosition) {
       << e;
 }
 
+TEST(ScenarioLoader, NamedObstacleHeights) {
+  const char* map = R"(format: vrpc-map
+version: 1
+name: room
+bounds: {min: [0, 0], max: [10, 6]}
+obstacles:
+  - {name: bed, polygon: [[3, 3], [4, 3], [4, 4], [3, 4]]}
+  - {name: desk, polygon: [[6, 3], [7, 3], [7, 4], [6, 4]]}
+start: {x: 1, y: 1, yaw: 0}
+)";
+  Scenario s =
+      scenario_from_text(scenario_header() + "heights: {obstacles: 0.7, named: {bed: 0.5}}\n", map);
+  EXPECT_DOUBLE_EQ(s.heights.obstacle("bed"), 0.5);
+  EXPECT_DOUBLE_EQ(s.heights.obstacle("desk"), 0.7);
+  ScenarioParse p = load_scenario_file(
+      write_files("bad.yaml", scenario_header() + "heights: {named: {bet: 0.5}}\n", map));
+  std::string e = render_to_string(p.diags);
+  EXPECT_NE(e.find("bad.yaml:4:19: error: unknown key 'bet' in heights named; did you mean 'bed'?"),
+            std::string::npos)
+      << e;
+}
+
+TEST(ScenarioLoader, RouteThroughAWallIsAWarning) {
+  ScenarioParse p = load_scenario_file(write_files(
+      "w.yaml", scenario_header() +
+                    "objects:\n  - {id: p, class: person, position: [1, 1], route: {waypoints: "
+                    "[[3, 1], [8, 1]], mode: once}}\n"));
+  ASSERT_TRUE(p.scenario);
+  std::string e = render_to_string(p.diags);
+  ASSERT_EQ(p.diags.list().size(), 1u) << e;
+  EXPECT_EQ(p.diags.list()[0].name, "route-through-solid");
+  EXPECT_NE(e.find("the route of 'p' from (3, 1) to (8, 1) passes through a wall or obstacle"),
+            std::string::npos)
+      << e;
+}
+
 TEST(ScenarioLoader, StartInCollisionAndVanishBeforeAppear) {
   std::string e = errors_of(scenario_header() + "robot:\n  start: {x: 5.1, y: 3}\n");
   EXPECT_NE(e.find("bad.yaml:5:10: error: robot start (5.1, 3) is in collision"), std::string::npos)

@@ -228,6 +228,16 @@ TEST(SimCamera, AHalfOccludedObjectNeedsTheVisibleFraction) {
     for (int id : r.object_at) marked += id == p;
     EXPECT_EQ(marked, v->visible_pixels);
   }
+  {
+    // A low pillar (named height 0.2 m, below the camera) hides little.
+    Scenario low = s;
+    low.heights.named = {{"pillar", 0.2}};
+    KinematicBackend k(std::move(low));
+    CameraRender r = k.render_now();
+    const TrueView* v = view_of(r, p);
+    ASSERT_TRUE(v);
+    EXPECT_GT(v->visible_fraction(), 0.9);
+  }
   for (double thr : {fraction - 0.05, fraction + 0.05}) {
     Scenario t = s;
     t.detector.min_visible_fraction = thr;
