@@ -91,6 +91,8 @@ const std::vector<PerceptionParamSpec>& perception_param_specs() {
                  "an instance seen more recently keeps its track, s"),
       VRPC_PARAM("world.new_radius", world.new_radius, 0.01, 100, false,
                  "interaction radius of new instances, m"),
+      VRPC_PARAM("world.relocate_movables", world.relocate_movables, 0, 1, true,
+                 "1: a movable instance seen elsewhere has moved, 0: a new one"),
       VRPC_PARAM("min_score", min_score, 0, 1, false, "lower detector scores are ignored"),
       VRPC_PARAM("min_points", min_points, 1, 1e7, true, "smaller object clusters are ignored"),
       VRPC_PARAM("merge_distance", merge_distance, 0, 20, false,

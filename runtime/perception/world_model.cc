@@ -87,11 +87,15 @@ int WorldModel::bind(const Observation& o, double time) {
     if (d <= in.info.radius && d < best_d) best = static_cast<int>(i), best_d = d;
   }
   if (best < 0 && o.track_hits < config_.confirm_hits) return -1;
-  if (best < 0) {
+  // A confirmed track far from every instance of its class: a movable one
+  // that went missing has moved here; failing that (relocate_movables), any
+  // movable one no other track holds.
+  for (const bool missing_only : {true, false}) {
+    if (best >= 0 || (!missing_only && !config_.relocate_movables)) break;
     for (std::size_t i = 0; i < instances_.size(); ++i) {
       const Instance& in = instances_[i];
-      if (in.info.object_class != o.object_class || !in.missing || !in.info.movable || held(in))
-        continue;
+      if (in.info.object_class != o.object_class || !in.info.movable || held(in)) continue;
+      if (missing_only && !in.missing) continue;
       const double d = (in.info.position - pos).norm();
       if (d < best_d) best = static_cast<int>(i), best_d = d;
     }

@@ -70,13 +70,20 @@ struct WorldModelConfig {
   /// not given to another track.
   double binding_timeout = 2.0;
   double new_radius = 1.0;  ///< interaction radius given to new instances, metres
+  /// A confirmed track of a movable class far from every instance of its class
+  /// takes over a movable instance of the class that no other track holds
+  /// (kMoved) rather than making a new one: a person seen elsewhere is the
+  /// known person, not a second one, unless both are seen at once.
+  bool relocate_movables = true;
 };
 
 /// Instances and their updates. An observation's track, once bound to an
 /// instance, stays bound. An unbound track binds to the nearest instance of
 /// its class within that instance's radius (and not held by another recent
 /// track); failing that, once confirmed (confirm_hits), to the nearest missing
-/// movable instance of its class (kMoved), or else it becomes a new instance
+/// movable instance of its class (kMoved), then (relocate_movables) to the
+/// nearest movable instance of its class not held by another recent track
+/// (kMoved), or else it becomes a new instance
 /// `class#n` (kNew, n = the class's instance count + 1, skipping used ids;
 /// movable when the observation is a person's, its checked height the
 /// observation's z).

@@ -125,6 +125,42 @@ TEST(WorldModel, MissingMovablePersonFoundElsewhereHasMoved) {
   EXPECT_EQ(wm.instances().size(), 1u);
 }
 
+TEST(WorldModel, AMovableInstanceSeenElsewhereHasMovedUnlessHeld) {
+  const PriorInstance doctor{"doctor", "doctor", {-3, 0}, 1.0, true, 1.2};  // behind the camera
+  const Frame f = render({}, kCamera, 0);
+  auto confirmed = [&](WorldModel& wm, int track, double x, double y) {
+    std::vector<WorldChange> all;
+    for (int h = 1; h <= 3; ++h) {
+      const auto c = wm.update(f, {seen("doctor", track, h, x, y, 0.9)});
+      all.insert(all.end(), c.begin(), c.end());
+    }
+    return all;
+  };
+  WorldModel relocating({doctor});
+  auto c = confirmed(relocating, 1, 3, 1);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, ChangeKind::kMoved);
+  EXPECT_EQ(c[0].id, "doctor");
+  // A second doctor seen while the first is held by its track: a new one.
+  std::vector<WorldChange> second;
+  for (int h = 1; h <= 3; ++h) {
+    const auto d = relocating.update(
+        f, {seen("doctor", 1, 3 + h, 3, 1, 0.9), seen("doctor", 2, h, 4, -1, 0.9)});
+    second.insert(second.end(), d.begin(), d.end());
+  }
+  ASSERT_EQ(second.size(), 1u);
+  EXPECT_EQ(second[0].kind, ChangeKind::kNew);
+  EXPECT_EQ(second[0].id, "doctor#2");
+
+  WorldModelConfig cfg;
+  cfg.relocate_movables = false;
+  WorldModel strict({doctor}, cfg);
+  c = confirmed(strict, 1, 3, 1);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, ChangeKind::kNew);
+  EXPECT_EQ(c[0].id, "doctor#2");
+}
+
 TEST(WorldModel, DuplicateIdsAreRejected) {
   EXPECT_THROW(WorldModel({can_at("a", 0, 0), can_at("a", 1, 1)}), std::invalid_argument);
   EXPECT_THROW(WorldModel({can_at("", 0, 0)}), std::invalid_argument);
