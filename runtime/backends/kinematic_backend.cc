@@ -148,7 +148,7 @@ void KinematicBackend::place_objects() {
   for (std::size_t i = 0; i < scenario_.instances.size(); ++i) {
     const SimInstance& si = scenario_.instances[i];
     if (!si.present_at(time_)) continue;
-    objs.push_back({static_cast<int>(i), si.position_at(time_), si.shape});
+    objs.push_back({static_cast<int>(i), si.position_at(time_), si.shape, si.colour});
   }
   scene_.set_objects(std::move(objs));
 }

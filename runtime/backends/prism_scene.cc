@@ -24,8 +24,9 @@ bool clip_slab(double o, double d, double lo, double hi, double& s0, double& s1)
 PrismScene::PrismScene(const world::Map& map, const SolidHeights& heights,
                        std::size_t max_grid_rectangles)
     : grid_height_(heights.grid) {
-  for (const world::Wall& w : map.walls) add_polygon(w.polygon, heights.walls);
-  for (const world::Obstacle& o : map.obstacles) add_polygon(o.polygon, heights.obstacle(o.name));
+  for (const world::Wall& w : map.walls) add_polygon(w.polygon, heights.walls, Surface::kWall);
+  for (const world::Obstacle& o : map.obstacles)
+    add_polygon(o.polygon, heights.obstacle(o.name), Surface::kObstacle);
   if (map.occupancy) {
     const world::OccupancyGrid& g = *map.occupancy;
     // Blocked cells merged into rectangles: runs of a row, extended upward
@@ -63,7 +64,7 @@ PrismScene::PrismScene(const world::Map& map, const SolidHeights& heights,
       for (const Rect& q : done) {
         double x0 = g.origin.x + q.c0 * g.resolution, x1 = g.origin.x + q.c1 * g.resolution;
         double y0 = g.origin.y + q.r0 * g.resolution, y1 = g.origin.y + q.r1 * g.resolution;
-        add_polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, heights.grid);
+        add_polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, heights.grid, Surface::kGrid);
       }
     } else {
       has_grid_ = true;
@@ -78,7 +79,7 @@ PrismScene::PrismScene(const world::Map& map, const SolidHeights& heights,
   }
 }
 
-void PrismScene::add_polygon(const world::Polygon& poly, double height) {
+void PrismScene::add_polygon(const world::Polygon& poly, double height, Surface surface) {
   std::vector<world::Polygon> parts;
   bool convex = true;
   for (std::size_t i = 0; i < poly.size() && convex; ++i) {
@@ -92,6 +93,7 @@ void PrismScene::add_polygon(const world::Polygon& poly, double height) {
   for (world::Polygon& p : parts) {
     Piece piece;
     piece.height = height;
+    piece.surface = surface;
     world::Point c;
     for (world::Point v : p) c = c + v;
     piece.centre = (1.0 / static_cast<double>(p.size())) * c;
@@ -127,7 +129,7 @@ bool PrismScene::cast_piece(const Piece& p, world::Point o, world::Point d, doub
     if (s0 > s1) return false;
   }
   if (s1 <= 0 || s0 > s_max) return false;
-  out = {std::max(s0, 0.0), s1, p.height, -1};
+  out = {std::max(s0, 0.0), s1, p.height, -1, p.surface};
   return true;
 }
 
@@ -154,7 +156,7 @@ bool PrismScene::cast_object(const PlacedObject& ob, world::Point o, world::Poin
     if (!clip_slab(lo.y, ld.y, -0.5 * sh.size_y, 0.5 * sh.size_y, s0, s1)) return false;
   }
   if (s1 <= 0) return false;
-  out = {std::max(s0, 0.0), s1, sh.height, ob.index};
+  out = {std::max(s0, 0.0), s1, sh.height, ob.index, Surface::kObject};
   return true;
 }
 
@@ -223,7 +225,7 @@ void PrismScene::cast_grid(world::Point o, world::Point d, double s_max,
     bool b = blocked_[static_cast<std::size_t>(row) * width + col] != 0;
     if (b && run_start < 0) run_start = s;
     if (!b && run_start >= 0) {
-      out.push_back({run_start * res, s * res, grid_height_, -1});
+      out.push_back({run_start * res, s * res, grid_height_, -1, Surface::kGrid});
       run_start = -1;
     }
     s = exit;
@@ -237,7 +239,8 @@ void PrismScene::cast_grid(world::Point o, world::Point d, double s_max,
       if (row < 0 || row >= rows) break;
     }
   }
-  if (run_start >= 0) out.push_back({run_start * res, std::min(s, s1) * res, grid_height_, -1});
+  if (run_start >= 0)
+    out.push_back({run_start * res, std::min(s, s1) * res, grid_height_, -1, Surface::kGrid});
 }
 
 }  // namespace vrpc::backends

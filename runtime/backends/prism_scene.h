@@ -5,6 +5,8 @@
 // a floor ray where it is inside each prism.
 #pragma once
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 #include "compiler/world/geometry.h"
@@ -16,11 +18,15 @@ namespace vrpc::backends {
 /// Where a floor ray is inside one prism: s in [s_in, s_out] (metres along
 /// the unit ray), the prism's height, and which object it is (-1: a solid of
 /// the map).
+/// What a camera ray hits.
+enum class Surface : std::uint8_t { kWall, kObstacle, kGrid, kObject, kFloor };
+
 struct PrismInterval {
-  double s_in = 0;    ///< entry distance (clamped to 0 when the ray starts inside)
-  double s_out = 0;   ///< exit distance
-  double height = 0;  ///< metres above the floor
-  int object = -1;    ///< object index, or -1 for walls, obstacles and grid cells
+  double s_in = 0;                   ///< entry distance (clamped to 0 when the ray starts inside)
+  double s_out = 0;                  ///< exit distance
+  double height = 0;                 ///< metres above the floor
+  int object = -1;                   ///< object index, or -1 for walls, obstacles and grid cells
+  Surface surface = Surface::kWall;  ///< which kind of prism
 };
 
 /// An object placed in the scene for one frame.
@@ -28,6 +34,7 @@ struct PlacedObject {
   int index = -1;         ///< caller's index (e.g. into Scenario::instances), >= 0
   world::Point position;  ///< centre of its footprint
   Shape shape;            ///< its extrusion
+  std::array<std::uint8_t, 3> colour{200, 200, 200};  ///< RGB, for the colour image
 };
 
 /// The static solids of a map as prisms, plus the objects of the moment.
@@ -77,8 +84,9 @@ class PrismScene {
     world::Point centre;
     double radius = 0;  // bounding circle around centre
     double height = 0;
+    Surface surface = Surface::kWall;
   };
-  void add_polygon(const world::Polygon& poly, double height);
+  void add_polygon(const world::Polygon& poly, double height, Surface surface);
   bool cast_piece(const Piece& p, world::Point o, world::Point d, double s_max,
                   PrismInterval& out) const;
   bool cast_object(const PlacedObject& ob, world::Point o, world::Point d,

@@ -113,7 +113,8 @@ struct CameraModel {
   double rate = 5;            ///< frames per second
   double min_range = 0.1;     ///< metres of depth; nearer returns are invalid
   double max_range = 8.0;     ///< metres of depth; farther returns are invalid
-  double depth_noise = 0.01;  ///< metres, σ of Gaussian noise added to each valid depth
+  double depth_noise = 0.01;  ///< metres, σ of the zero-mean noise added to each valid depth
+  bool rgb = false;           ///< also render a flat-shaded colour image (Frame::rgb)
 };
 
 /// The simulated detector's errors.

@@ -236,7 +236,7 @@ void Loader::heights(const Field& f) {
 void Loader::camera(const Field& f) {
   std::optional<Fields> fs = fields(f.value, "camera",
                                     {"forward", "height", "pitch_deg", "hfov_deg", "image", "rate",
-                                     "min_range", "max_range", "depth_noise"});
+                                     "min_range", "max_range", "depth_noise", "rgb"});
   if (!fs) return;
   CameraModel& c = sc_.camera;
   if (const Field* g = fs->get("forward"))
@@ -271,6 +271,7 @@ void Loader::camera(const Field& f) {
   number_field(*fs, "min_range", "camera min_range", c.min_range, false);
   number_field(*fs, "max_range", "camera max_range", c.max_range, true);
   number_field(*fs, "depth_noise", "camera depth_noise", c.depth_noise, false);
+  if (const Field* g = fs->get("rgb")) c.rgb = boolean(g->value, "camera rgb").value_or(c.rgb);
   if (c.min_range >= c.max_range)
     error(f.value, "camera min_range " + format_number(c.min_range) + " must be below max_range " +
                        format_number(c.max_range));

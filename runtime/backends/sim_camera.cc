@@ -1,6 +1,7 @@
 #include "runtime/backends/sim_camera.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -17,6 +18,7 @@ constexpr double kPi = 3.14159265358979323846;
 struct RayHit {
   double z = kInf;
   int object = -1;
+  Surface surface = Surface::kFloor;
 };
 
 /// Where the ray meets prism interval iv (kInf: it does not, or it meets the
@@ -40,7 +42,7 @@ inline RayHit first_hit(const std::vector<PrismInterval>& ivs, double inv_k, dou
   for (const PrismInterval& iv : ivs) {
     if (iv.s_in * inv_k >= best.z) break;  // sorted by s_in: nothing nearer follows
     double z = prism_hit(iv, inv_k, cam_h, dz);
-    if (z < best.z) best = {z, iv.object};
+    if (z < best.z) best = {z, iv.object, iv.surface};
   }
   return best;
 }
@@ -97,6 +99,43 @@ CameraRender SimCamera::render(const world::Pose2& base, double time, std::mt199
     views[i].object = static_cast<int>(i);
     views[i].x0 = w, views[i].y0 = h, views[i].x1 = 0, views[i].y1 = 0;
   }
+  std::vector<std::array<std::uint8_t, 3>> colour_of(views.size());
+  for (const PlacedObject& o : scene_.objects()) colour_of[o.index] = o.colour;
+  if (model_.rgb) f.rgb.assign(static_cast<std::size_t>(w) * h * 3, 0);
+  // Flat colours by surface, darker with distance; the floor a 1 m checker.
+  auto shade = [&](std::size_t px, int u, int v, const RayHit& hit) {
+    std::array<double, 3> c{160, 190, 230};  // nothing: the sky
+    if (hit.z < kInf) {
+      switch (hit.surface) {
+        case Surface::kWall:
+          c = {225, 222, 210};
+          break;
+        case Surface::kObstacle:
+          c = {150, 110, 70};
+          break;
+        case Surface::kGrid:
+          c = {205, 205, 200};
+          break;
+        case Surface::kObject: {
+          const auto& oc = colour_of[hit.object];
+          c = {double(oc[0]), double(oc[1]), double(oc[2])};
+          break;
+        }
+        case Surface::kFloor: {
+          Eigen::Vector3d p =
+              f.world_from_camera * Eigen::Vector3d((u + 0.5 - intr_.cx) / intr_.fx * hit.z,
+                                                    (v + 0.5 - intr_.cy) / intr_.fy * hit.z, hit.z);
+          bool dark =
+              (static_cast<long>(std::floor(p.x())) + static_cast<long>(std::floor(p.y()))) & 1;
+          c = dark ? std::array<double, 3>{95, 95, 105} : std::array<double, 3>{125, 125, 135};
+          break;
+        }
+      }
+      double fade = 1 / (1 + 0.05 * hit.z);
+      for (double& x : c) x *= fade;
+    }
+    for (int i = 0; i < 3; ++i) f.rgb[3 * px + i] = static_cast<std::uint8_t>(std::lround(c[i]));
+  };
   auto record = [&](int u, int v, const RayHit& hit, const std::vector<PrismInterval>& ivs,
                     double inv_k, double dz) {
     // Unoccluded projection: each object alone with the floor (an object
@@ -104,8 +143,9 @@ CameraRender SimCamera::render(const world::Pose2& base, double time, std::mt199
     for (const PrismInterval& iv : ivs)
       if (iv.object >= 0 && prism_hit(iv, inv_k, cam_h, dz) < kInf)
         ++views[iv.object].projected_pixels;
-    if (hit.z == kInf || hit.z < zmin || hit.z > zmax) return;
     std::size_t px = static_cast<std::size_t>(v) * w + u;
+    if (model_.rgb) shade(px, u, v, hit);
+    if (hit.z == kInf || hit.z < zmin || hit.z > zmax) return;
     f.depth[px] = static_cast<float>(hit.z);
     if (hit.object >= 0) {
       out.object_at[px] = hit.object;

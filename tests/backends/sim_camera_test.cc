@@ -190,6 +190,30 @@ TEST(SimCamera, ColumnAndPerPixelCastingAgree) {
   }
 }
 
+TEST(SimCamera, ColourImageShowsObjectsInTheirColour) {
+  Scenario s = scenario_from_text(scenario_header() + R"(camera: {rgb: true}
+objects:
+  - {id: p, class: person, position: [4, 3.0], colour: [250, 20, 20]}
+)");
+  s.instances.erase(s.instances.begin(), s.instances.begin() + 2);
+  make_exact(s);
+  KinematicBackend k(std::move(s));
+  perception::Frame f = k.capture().value();
+  ASSERT_EQ(f.rgb.size(), 320u * 240 * 3);
+  ASSERT_EQ(f.boxes.size(), 1u);
+  const perception::DetectionBox& b = f.boxes[0];
+  std::size_t px = static_cast<std::size_t>((b.y0 + b.y1) / 2) * 320 + (b.x0 + b.x1) / 2;
+  EXPECT_GT(f.rgb[3 * px], 150);  // red, darkened with distance
+  EXPECT_LT(f.rgb[3 * px + 1], 30);
+  // Off the object: the grey wall above, the floor below.
+  std::size_t wall = 60 * 320 + 20;
+  EXPECT_GT(f.rgb[3 * wall + 1], 150);
+  // Without rgb the image stays empty.
+  Scenario t = scenario_from_text(scenario_header());
+  KinematicBackend m(std::move(t));
+  EXPECT_TRUE(m.capture().value().rgb.empty());
+}
+
 TEST(SimCamera, AnObjectBehindAWallGivesNoBox) {
   Scenario s = scenario_from_text(scenario_header() +
                                   "objects:\n  - {id: hidden, class: can, position: [6, 3]}\n");
