@@ -15,12 +15,13 @@
 
 namespace vrpc::backends {
 
+/// What a camera ray hits: a wall, an obstacle, a grid cell, an object, or
+/// the floor.
+enum class Surface : std::uint8_t { kWall, kObstacle, kGrid, kObject, kFloor };
+
 /// Where a floor ray is inside one prism: s in [s_in, s_out] (metres along
 /// the unit ray), the prism's height, and which object it is (-1: a solid of
 /// the map).
-/// What a camera ray hits.
-enum class Surface : std::uint8_t { kWall, kObstacle, kGrid, kObject, kFloor };
-
 struct PrismInterval {
   double s_in = 0;                   ///< entry distance (clamped to 0 when the ray starts inside)
   double s_out = 0;                  ///< exit distance
