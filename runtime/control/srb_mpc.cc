@@ -290,8 +290,8 @@ MpcResult SrbMpc::solve(const SrbState& s0, const MpcCommand& cmd,
   qp.rz_t.resize(n);
   qp.b_omega.resize(n);
   const Eigen::Matrix3d inertia_body = params_.inertia.asDiagonal();
-  double yaw = s0.rpy.z();
-  Eigen::Vector3d pos = s0.pos;
+  double yaw = s0.rpy.z() + cmd.yaw_error;
+  Eigen::Vector3d pos = s0.pos + Eigen::Vector3d(cmd.x_error, cmd.y_error, 0);
   const double z_ref = cmd.ground + cmd.height;
   for (int k = 0; k < n; ++k) {
     // Linearize around the reference yaw of step k (step 0: the current yaw).
@@ -307,7 +307,8 @@ MpcResult SrbMpc::solve(const SrbState& s0, const MpcCommand& cmd,
     const Eigen::Vector3d v_world = rot_z(yaw) * Eigen::Vector3d(cmd.vx, cmd.vy, 0);
     pos += v_world * dt;
     auto& r = qp.ref[k];
-    r << 0, 0, yaw, pos.x(), pos.y(), z_ref, 0, 0, cmd.yaw_rate, v_world.x(), v_world.y(), 0;
+    r << cmd.roll, cmd.pitch, yaw, pos.x(), pos.y(), z_ref, 0, 0, cmd.yaw_rate, v_world.x(),
+        v_world.y(), 0;
   }
 
   // Starting point: the previous solution shifted by one step, or the reference with gravity

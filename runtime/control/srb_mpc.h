@@ -26,6 +26,11 @@ struct MpcCommand {
   double yaw_rate = 0;   ///< rad/s
   double height = 0.27;  ///< centre-of-mass height above the ground, m
   double ground = 0;     ///< ground height under the robot, m (stairs: the mean of the feet's)
+  double roll = 0;       ///< roll reference, rad
+  double pitch = 0;      ///< pitch reference, rad
+  double x_error = 0;  ///< desired minus current x (world), m: the position reference starts there
+  double y_error = 0;  ///< desired minus current y (world), m
+  double yaw_error = 0;  ///< desired minus current yaw, rad: the yaw reference starts there
 };
 
 /// Problem data and solver choices.
