@@ -213,6 +213,8 @@ std::string read_event(const json& e, const std::string& type, double t, RunLog&
     o.transitions = static_cast<int>(number_or(e, "transitions", 0));
     o.rebinds = static_cast<int>(number_or(e, "rebinds", 0));
     o.final_state = static_cast<int>(number_or(e, "final_state", 0));
+    o.frames = number_or(e, "frames", -1);
+    o.perception_ms = number_or(e, "perception_ms", -1);
     log.outcome = o;
     return "outcome " + o.outcome + (o.reason.empty() ? "" : ": " + o.reason);
   } else {

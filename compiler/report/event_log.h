@@ -95,15 +95,17 @@ struct LogEvent {
 
 /// The `outcome` line.
 struct RunOutcome {
-  std::string outcome;       ///< completed, infeasible, timeout, stuck, violated, fallen
-  std::string reason;        ///< why
-  double time = 0;           ///< seconds
-  double path_length = 0;    ///< metres
-  int accepting_visits = 0;  ///< visits of accepting NBA states
-  int cycles = 0;            ///< suffix cycles completed
-  int transitions = 0;       ///< NBA transitions
-  int rebinds = 0;           ///< target changes
-  int final_state = 0;       ///< NBA state at the end
+  std::string outcome;        ///< completed, infeasible, timeout, stuck, violated, fallen
+  std::string reason;         ///< why
+  double time = 0;            ///< seconds
+  double path_length = 0;     ///< metres
+  int accepting_visits = 0;   ///< visits of accepting NBA states
+  int cycles = 0;             ///< suffix cycles completed
+  int transitions = 0;        ///< NBA transitions
+  int rebinds = 0;            ///< target changes
+  int final_state = 0;        ///< NBA state at the end
+  double frames = -1;         ///< camera frames processed (-1: not in the log)
+  double perception_ms = -1;  ///< mean perception time per frame (-1: not in the log)
 };
 
 /// A whole run log.

@@ -230,19 +230,26 @@ Page run_report(const RunLog& log, const world::Map& map, const bundle::Bundle* 
     bool ok = o.outcome == "completed";
     out += "<p class=\"" + std::string(ok ? "outcome-ok" : "outcome-bad") + "\">" +
            escape(o.outcome) + "</p>\n";
-    out += key_value_table(
-        {{"reason", o.reason},
-         {"time", secs(o.time)},
-         {"path length", short_number(o.path_length) + " m"},
-         {"accepting visits", std::to_string(o.accepting_visits)},
-         {"suffix cycles", std::to_string(o.cycles)},
-         {"NBA transitions", std::to_string(o.transitions)},
-         {"rebinds", std::to_string(o.rebinds)},
-         {"final NBA state", std::to_string(o.final_state)},
-         {"task", log.task},
-         {"events", std::to_string(log.events.size()) + " listed, " +
-                        std::to_string(log.poses.size()) + " poses, " + std::to_string(log.labels) +
-                        " labels, " + std::to_string(log.detection_frames) + " detection frames"}});
+    std::vector<std::pair<std::string, std::string>> rows = {
+        {"reason", o.reason},
+        {"time", secs(o.time)},
+        {"path length", short_number(o.path_length) + " m"},
+        {"accepting visits", std::to_string(o.accepting_visits)},
+        {"suffix cycles", std::to_string(o.cycles)},
+        {"NBA transitions", std::to_string(o.transitions)},
+        {"rebinds", std::to_string(o.rebinds)},
+        {"final NBA state", std::to_string(o.final_state)},
+        {"task", log.task},
+        {"events", std::to_string(log.events.size()) + " listed, " +
+                       std::to_string(log.poses.size()) + " poses, " + std::to_string(log.labels) +
+                       " labels, " + std::to_string(log.detection_frames) + " detection frames"}};
+    if (o.frames >= 0)
+      rows.push_back({"camera frames",
+                      short_number(o.frames) +
+                          (o.perception_ms >= 0 ? ", perception " + short_number(o.perception_ms) +
+                                                      " ms a frame on average"
+                                                : std::string())});
+    out += key_value_table(rows);
   } else {
     out += "<p class=\"outcome-bad\">no outcome</p>\n<p>The log ends at " + secs(log.end_time) +
            " without an outcome line: the run was cut short.</p>\n";

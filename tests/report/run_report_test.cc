@@ -35,7 +35,7 @@ const char* kBody =
 {"type":"contact","t":1.6,"at":[4.1,4],"action":"back off"}
 {"type":"future_event","t":1.7,"x":1}
 {"type":"pose","t":1.5,"at":[4,4],"yaw":0,"q":1,"gait":"walk"}
-{"type":"outcome","t":2.0,"outcome":"completed","reason":"done","time":2.0,"path_length":4.2,"accepting_visits":1,"cycles":1,"transitions":1,"rebinds":1,"final_state":1}
+{"type":"outcome","t":2.0,"outcome":"completed","reason":"done","time":2.0,"path_length":4.2,"accepting_visits":1,"cycles":1,"transitions":1,"rebinds":1,"final_state":1,"frames":12,"perception_ms":2.5}
 )";
 
 RunLogRead read(const std::string& text) {
@@ -66,6 +66,8 @@ TEST(EventLog, ReadsEveryDocumentedEvent) {
   ASSERT_TRUE(l.outcome);
   EXPECT_EQ(l.outcome->outcome, "completed");
   EXPECT_DOUBLE_EQ(l.outcome->path_length, 4.2);
+  EXPECT_DOUBLE_EQ(l.outcome->frames, 12);
+  EXPECT_DOUBLE_EQ(l.outcome->perception_ms, 2.5);
   EXPECT_DOUBLE_EQ(l.end_time, 2.0);
   // Decisions: declined and rebind at the last pose (no `at` of their own),
   // contact and the unknown event with... only contact has an `at`.
@@ -151,6 +153,7 @@ TEST(RunReport, HandWrittenLogHasEveryElement) {
   EXPECT_NE(html.find("a_1 &lt;is&gt; &quot;missing&quot; &amp; gone"), std::string::npos);
   EXPECT_EQ(html.find("a_1 <is>"), std::string::npos);
   EXPECT_NE(html.find("outcome-ok"), std::string::npos);
+  EXPECT_NE(html.find("12, perception 2.5 ms a frame on average"), std::string::npos);
 }
 
 TEST(RunReport, RealLogWithItsBundle) {
