@@ -20,6 +20,7 @@ class ProgressBar {
   /// when stderr is a terminal.
   explicit ProgressBar(std::string label, bool enabled = stderr_is_terminal(),
                        std::FILE* out = stderr, double min_interval = 0.1);
+  /// Clears the line (finish()).
   ~ProgressBar();
   ProgressBar(const ProgressBar&) = delete;
   ProgressBar& operator=(const ProgressBar&) = delete;
