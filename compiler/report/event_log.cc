@@ -293,8 +293,10 @@ RunLogRead parse_run_log(std::shared_ptr<const SourceFile> src) {
         continue;
       }
       log.end_time = std::max(log.end_time, t);
+      std::size_t decisions = log.decisions.size();
       std::string summary = read_event(e, type, t, log);
-      if (!summary.empty()) log.events.push_back({t, type, summary, line});
+      int decision = log.decisions.size() > decisions ? static_cast<int>(decisions) : -1;
+      if (!summary.empty()) log.events.push_back({t, type, summary, line, decision});
     } catch (const FieldError& ex) {
       r.diags.error(src, span,
                     std::string(started ? "event" : "run log header") + " on line " +

@@ -91,6 +91,7 @@ struct LogEvent {
   std::string type;        ///< the `type` field
   std::string text;        ///< a one-line summary of its fields
   std::uint32_t line = 0;  ///< 1-based line in the log
+  int decision = -1;       ///< index in RunLog::decisions when it is drawn as one, else -1
 };
 
 /// The `outcome` line.

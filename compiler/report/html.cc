@@ -27,7 +27,8 @@ pre { background: #f7f7f7; padding: 0.6em; overflow: auto; }
 .swatch { display: inline-block; width: 1.4em; height: 0.35em; vertical-align: middle;
           margin-right: 0.3em; }
 .layers label { margin-right: 1em; font-size: 0.9em; }
-.hl { stroke-width: 0.16 !important; stroke-opacity: 1 !important; }
+polyline.hl { stroke-width: 0.16 !important; stroke-opacity: 1 !important; }
+g.hl > circle, g.hl > rect, g.hl > polygon { stroke: #111; stroke-width: 0.1; }
 tr.hl td { background: #fff3c4; }
 .outcome-ok { color: #1e7d32; font-weight: bold; }
 .outcome-bad { color: #b71c1c; font-weight: bold; }

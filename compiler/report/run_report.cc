@@ -134,6 +134,7 @@ MapOverlay run_overlay(const RunLog& log, bool with_targets) {
                   : std::string(
                         1, static_cast<char>(std::toupper(static_cast<unsigned char>(d.kind[0]))));
     m.title = secs(d.t) + ": " + d.text;
+    m.subgoal = "d" + std::to_string(i);  // hover-linked with its event table row
     o.markers.push_back(std::move(m));
   }
   return o;
@@ -314,9 +315,10 @@ Page run_report(const RunLog& log, const world::Map& map, const bundle::Bundle* 
       "<table id=\"event-table\">\n<tr><th>t</th><th>event</th><th>what</th>"
       "<th>line</th></tr>\n";
   for (const LogEvent& e : log.events)
-    t += "<tr class=\"event-" + word(e.type) + "\"><td>" + secs(e.t) + "</td><td>" +
-         escape(e.type) + "</td><td>" + escape(e.text) + "</td><td>" + std::to_string(e.line) +
-         "</td></tr>\n";
+    t += "<tr class=\"event-" + word(e.type) + "\"" +
+         (e.decision >= 0 ? " data-subgoal=\"d" + std::to_string(e.decision) + "\"" : "") +
+         "><td>" + secs(e.t) + "</td><td>" + escape(e.type) + "</td><td>" + escape(e.text) +
+         "</td><td>" + std::to_string(e.line) + "</td></tr>\n";
   t += "</table>\n";
   page.sections.push_back({"events", "Events", t});
   return page;

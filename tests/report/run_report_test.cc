@@ -153,6 +153,10 @@ TEST(RunReport, HandWrittenLogHasEveryElement) {
   EXPECT_NE(html.find("a_1 &lt;is&gt; &quot;missing&quot; &amp; gone"), std::string::npos);
   EXPECT_EQ(html.find("a_1 <is>"), std::string::npos);
   EXPECT_NE(html.find("outcome-ok"), std::string::npos);
+  // Decision markers and their event rows share a hover key.
+  EXPECT_NE(html.find("<tr class=\"event-declined\" data-subgoal=\"d0\">"), std::string::npos);
+  EXPECT_NE(html.find("id=\"decision-0\" class=\"decision decision-declined\" data-subgoal=\"d0\""),
+            std::string::npos);
   EXPECT_NE(html.find("12, perception 2.5 ms a frame on average"), std::string::npos);
 }
 

@@ -67,6 +67,13 @@ for (const spec of reports) {
     if (await page.locator('#lasso-prefix').isVisible()) fail(name, 'the lasso layer toggle does not hide it');
     await page.check('input[data-layer="lasso"]');
   }
+  if (kind === 'run') {
+    // Hovering a decision's event row highlights its marker on the map.
+    await page.hover('#event-table tr[data-subgoal="d0"]');
+    if (!(await page.$eval('#decision-0', (e) => e.classList.contains('hl'))))
+      fail(name, 'hovering the first decision row does not highlight its marker');
+    await page.mouse.move(0, 0);
+  }
   for (const p of problems) fail(name, p);
   await page.screenshot({ path: resolve(shotDir, `${name}.png`), fullPage: true });
   // One picture per main section: NAME-SECTION.png.
