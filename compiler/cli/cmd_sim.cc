@@ -1,13 +1,147 @@
-// vrpc sim: placeholder registration until its issue lands; says so and fails.
+// vrpc sim --bundle B --scenario S --runs N --seed K [--jobs J]: Monte Carlo
+// runs over randomized variations of a scenario, with a full-knowledge oracle.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+
 #include "compiler/cli/cli.h"
+#include "compiler/cli/run_setup.h"
+#include "compiler/common/atomic_write.h"
+#include "compiler/common/progress.h"
+#include "runtime/executive/monte_carlo.h"
 
 namespace vrpc::cli {
 
-Action register_sim(CLI::App& app, const GlobalOptions&) {
-  return [] {
-    print_error("'sim' is not built yet");
+namespace {
+
+struct SimCliOptions {
+  RunCliOptions run;
+  std::string bundle_opt;
+  int runs = 20;
+  std::uint64_t seed = 1;
+  int jobs = 1;
+  std::string csv;
+};
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double mean(const std::vector<double>& v) {
+  if (v.empty()) return NAN;
+  double s = 0;
+  for (double x : v) s += x;
+  return s / v.size();
+}
+
+int run_sim(SimCliOptions& o, const GlobalOptions& g) {
+  if (!o.bundle_opt.empty()) o.run.bundle = o.bundle_opt;
+  if (o.run.bundle.empty()) {
+    print_error("give the bundle: vrpc sim --bundle B --scenario S");
     return kError;
-  };
+  }
+  if (o.run.backend != "kinematic") {
+    print_error("vrpc sim runs the kinematic backend only (got '" + o.run.backend +
+                "'; valid: kinematic)");
+    return kError;
+  }
+  std::optional<RunSetup> setup = make_run_setup(o.run, g);
+  if (!setup) return kError;
+  executive::SimOptions so;
+  so.runs = o.runs;
+  so.seed = o.seed;
+  so.jobs = o.jobs;
+  so.run = setup->options;
+  ProgressBar bar("sim");
+  std::vector<executive::SimRun> runs =
+      executive::monte_carlo(*setup->mission, setup->scenario, so, [&](int done) {
+        bar.update(static_cast<double>(done) / o.runs,
+                   std::to_string(done) + "/" + std::to_string(o.runs) + " runs");
+      });
+  bar.finish();
+
+  std::map<std::string, int> outcomes;
+  std::vector<double> times, lengths, ratios, perception;
+  int completed = 0, feasible = 0, completed_feasible = 0;
+  for (const executive::SimRun& r : runs) {
+    bool ok = r.outcome.kind == executive::OutcomeKind::kCompleted;
+    if (std::isfinite(r.oracle_length)) ++feasible, completed_feasible += ok;
+    ++outcomes[executive::to_string(r.outcome.kind)];
+    perception.push_back(r.perception_ms);
+    if (r.outcome.kind != executive::OutcomeKind::kCompleted) continue;
+    ++completed;
+    times.push_back(r.outcome.time);
+    lengths.push_back(r.outcome.path_length);
+    if (std::isfinite(r.oracle_length) && r.oracle_length > 0)
+      ratios.push_back(r.outcome.path_length / r.oracle_length);
+  }
+  std::cout << std::fixed << std::setprecision(2);
+  std::cout << "vrpc: sim " << o.run.bundle << " on " << setup->scenario_name << ": " << o.runs
+            << " runs, seed " << o.seed << ", " << o.jobs << " job(s)\n";
+  std::cout << "  success rate     " << 100.0 * completed / std::max(1, o.runs) << " % ("
+            << completed << "/" << o.runs << ")\n";
+  std::cout << "  feasible worlds  " << feasible << "/" << o.runs
+            << " (the oracle has a way); completed among them: " << completed_feasible << '\n';
+  std::cout << "  outcomes        ";
+  for (const auto& [k, n] : outcomes) std::cout << ' ' << k << ' ' << n;
+  std::cout << '\n';
+  std::cout << "  time (s)         median " << median(times) << ", mean " << mean(times)
+            << "   (completed runs)\n";
+  std::cout << "  path (m)         median " << median(lengths) << ", mean " << mean(lengths)
+            << '\n';
+  std::cout << "  path / oracle    median " << median(ratios) << ", mean " << mean(ratios)
+            << "   (oracle: NBA path over the true instances)\n";
+  std::cout << "  perception (ms)  mean per frame " << mean(perception) << '\n';
+  if (!o.csv.empty()) {
+    std::ostringstream csv;
+    csv << "run,outcome,time_s,path_m,oracle_m,ratio,rebinds,accepting_visits,reason\n";
+    for (const executive::SimRun& r : runs) {
+      std::string reason = r.outcome.reason;
+      std::replace(reason.begin(), reason.end(), '"', '\'');
+      csv << r.index << ',' << executive::to_string(r.outcome.kind) << ',' << r.outcome.time << ','
+          << r.outcome.path_length << ',' << r.oracle_length << ','
+          << (r.oracle_length > 0 ? r.outcome.path_length / r.oracle_length : NAN) << ','
+          << r.outcome.rebinds << ',' << r.outcome.accepting_visits << ",\"" << reason << "\"\n";
+    }
+    if (!write_output(o.csv, csv.str())) return kError;
+  }
+  return completed == o.runs ? kOk : kNegative;
+}
+
+}  // namespace
+
+Action register_sim(CLI::App& app, const GlobalOptions& g) {
+  auto o = std::make_shared<SimCliOptions>();
+  app.add_option("bundle", o->run.bundle, "Mission bundle (or --bundle)");
+  app.add_option("--bundle", o->bundle_opt, "Mission bundle written by vrpc compile");
+  app.add_option("--scenario", o->run.scenario, "Base scenario (docs/SCENARIO.md)")->required();
+  app.add_option("--runs", o->runs, "Number of randomized runs")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--seed", o->seed, "Seed of the variations")->capture_default_str();
+  app.add_option("--jobs,-j", o->jobs, "Threads")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--cycles", o->run.cycles, "Suffix cycles per run (0: until the time limit)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--time-limit", o->run.time_limit, "Seconds per run (default: the scenario's)");
+  app.add_option("--csv", o->csv, "Write one line per run to this CSV file");
+  app.footer(
+      "Each run changes the scenario at random (backends/scenario_variation.h: objects moved\n"
+      "within their regions, some missing, extra instances, random walkers, route timing,\n"
+      "detector rates) and executes the bundle on the kinematic backend. The oracle knows the true "
+      "world and re-chooses the NBA\n"
+      "path over it. Exit: 0 every run completed, 1 some did not, 2 an error.");
+  return [o, &g] { return run_sim(*o, g); };
 }
 
 }  // namespace vrpc::cli

@@ -899,6 +899,8 @@ Outcome Executive::run() {
   }
   Outcome o = *m.finished;
   o.path_length = m.out.path_length;
+  o.frames = m.frames;
+  o.perception_ms = m.frames ? m.perception_us / m.frames / 1000.0 : 0;
   m.emit("outcome", {{"outcome", to_string(o.kind)},
                      {"reason", o.reason},
                      {"time", round3(o.time)},
@@ -907,7 +909,9 @@ Outcome Executive::run() {
                      {"cycles", o.cycles},
                      {"transitions", o.transitions},
                      {"rebinds", o.rebinds},
-                     {"final_state", o.final_state}});
+                     {"final_state", o.final_state},
+                     {"frames", o.frames},
+                     {"perception_ms", round3(o.perception_ms)}});
   return o;
 }
 

@@ -47,6 +47,8 @@ struct Outcome {
   int transitions = 0;                       ///< NBA transitions fired
   int rebinds = 0;                           ///< greedy + gate + explore decisions
   State final_state = 0;                     ///< NBA state at the end
+  long frames = 0;                           ///< camera frames processed
+  double perception_ms = 0;                  ///< mean perception time per frame, milliseconds
 };
 
 /// Run options.

@@ -28,6 +28,13 @@ std::string MissionModel::letter_to_string(Letter l) const {
   return s + "}";
 }
 
+MissionModel MissionModel::with_own_world() const {
+  MissionModel m = *this;
+  m.world_ = std::make_shared<const world::World>(world_->map());
+  // Bindings are interned formulas (immutable, shared): nothing else to copy.
+  return m;
+}
+
 int MissionModel::prop_index(const std::string& name) const {
   for (std::size_t i = 0; i < props_.size(); ++i)
     if (props_[i].name == name) return static_cast<int>(i);

@@ -64,6 +64,10 @@ class MissionModel {
   /// The index of proposition `name`, or -1.
   int prop_index(const std::string& name) const;
 
+  /// A copy with its own World (rebuilt from the same map), for use on
+  /// another thread: World's geometry kernels are not shared across threads.
+  MissionModel with_own_world() const;
+
   /// Builds the model. `map_path` empty: the map path recorded in the bundle.
   /// Errors (bundle unreadable or invalid, map missing or not the one the
   /// bundle was planned on, HOA errors) go to `diags`; nullopt then.

@@ -1,5 +1,6 @@
 #include "runtime/executive/router.h"
 
+#include <algorithm>
 #include <limits>
 #include <queue>
 #include <tuple>
@@ -58,6 +59,7 @@ std::vector<Place> places_from(const MissionModel& mission, const Knowledge& kno
     pl.target.id = k.id;
     pl.target.point = k.position;
     pl.label = knowledge.expected_label(k.position);
+    pl.reach = 0.85 * k.radius;
     places.push_back(pl);
   }
   for (std::size_t i = 0; i < props.size(); ++i) {
@@ -105,9 +107,13 @@ std::optional<Route> route_to_acceptance(const MissionModel& mission, const NavG
   auto point_of = [&](int p) { return p == 0 ? x : places[p - 1].target.point; };
   // Geodesic distances between places (one field per source place).
   std::vector<std::vector<double>> dist(np, std::vector<double>(np));
+  auto reach_of = [&](int p) { return p == 0 ? 0.0 : places[p - 1].reach; };
   for (int a = 0; a < np; ++a) {
     std::vector<double> field = grid.distance_field(point_of(a));
-    for (int b = 0; b < np; ++b) dist[a][b] = a == b ? 0 : grid.distance_in(field, point_of(b));
+    for (int b = 0; b < np; ++b)
+      dist[a][b] =
+          a == b ? 0
+                 : std::max(0.0, grid.distance_in(field, point_of(b)) - reach_of(a) - reach_of(b));
   }
   // Nodes (q, place, moved).
   auto id = [&](State q, int p, int moved) { return (q * np + p) * 2 + moved; };

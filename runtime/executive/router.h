@@ -19,6 +19,10 @@ namespace vrpc::executive {
 struct Place {
   StepTarget target;  ///< what going there means
   Letter label = 0;   ///< the label expected at `target.point`
+  /// How far from `target.point` the label already holds for the robot
+  /// (instances: most of the interaction radius; 0 otherwise). A leg between
+  /// places costs its geodesic length less both reaches (at least 0).
+  double reach = 0;
 };
 
 /// The router's answer.

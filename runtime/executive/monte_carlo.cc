@@ -1,0 +1,122 @@
+#include "runtime/executive/monte_carlo.h"
+
+#include <atomic>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <thread>
+
+#include "runtime/backends/kinematic_backend.h"
+#include "runtime/executive/router.h"
+
+namespace vrpc::executive {
+
+namespace {
+
+/// World construction (CGAL, FCL) is serialized; queries run in parallel on
+/// each thread's own copies.
+std::mutex& build_mutex() {
+  static std::mutex mu;
+  return mu;
+}
+
+bool true_sink(const MissionModel& m, State q) {
+  if (!m.accepting(q)) return false;
+  const automata::CubeGuard* g = m.guard(q, q);
+  if (!g) return false;
+  for (const automata::Cube& c : g->cubes)
+    if (c.pos == 0 && c.neg == 0) return true;
+  return false;
+}
+
+}  // namespace
+
+std::uint64_t run_seed(std::uint64_t seed, int index) {
+  // splitmix64 of (seed, index): distinct, well-mixed seeds per run.
+  std::uint64_t z = seed * 0x9E3779B97F4A7C15ull + static_cast<std::uint64_t>(index) + 1;
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+double oracle_length(const MissionModel& mission, const backends::Scenario& truth, int cycles) {
+  NavGrid grid(mission.world());
+  Knowledge k(mission);
+  // The true world: every prior instance where it really is (or missing),
+  // extra instances added.
+  for (const backends::SimInstance& si : truth.instances) {
+    KnownInstance* known = k.find(si.id);
+    if (!known) known = &k.add(si.id, si.object_class, si.position);
+    known->position = si.position;
+    known->missing = !si.present_at(0);
+  }
+  State q = mission.initial();
+  world::Point x = truth.start.position();
+  double total = 0;
+  int visits = cycles > 0 ? 1 + cycles : 1;
+  for (int v = 0; v < visits; ++v) {
+    Letter travel = 0;
+    for (std::size_t i = 0; i < mission.props().size(); ++i)
+      if (mission.props()[i].is_region) {
+        const world::Region* r = mission.world().map().find_region(mission.props()[i].region);
+        if (r && mission.world().in_region(*r, x)) travel |= Letter{1} << i;
+      }
+    std::optional<Route> r =
+        route_to_acceptance(mission, grid, q, x, places_from(mission, k, grid, false), travel);
+    if (!r) return std::numeric_limits<double>::infinity();
+    total += r->cost;
+    q = r->steps.back().to;
+    x = r->steps.back().target.point;
+    if (true_sink(mission, q)) break;
+  }
+  return total;
+}
+
+std::vector<SimRun> monte_carlo(const MissionModel& mission, const backends::Scenario& base,
+                                const SimOptions& options,
+                                const std::function<void(int done)>& progress) {
+  std::vector<SimRun> runs(options.runs);
+  std::atomic<int> next{0};
+  std::mutex done_mu;
+  int done = 0;
+  auto worker = [&] {
+    std::unique_ptr<MissionModel> own;
+    {
+      std::lock_guard<std::mutex> lock(build_mutex());
+      own = std::make_unique<MissionModel>(mission.with_own_world());
+    }
+    for (int i = next++; i < options.runs; i = next++) {
+      backends::Scenario sc =
+          backends::vary_scenario(base, run_seed(options.seed, i), options.variation);
+      std::unique_ptr<backends::KinematicBackend> backend;
+      {
+        std::lock_guard<std::mutex> lock(build_mutex());
+        backend = std::make_unique<backends::KinematicBackend>(sc);
+      }
+      EventLog log;
+      log.set_keep(false);
+      RunOptions ro = options.run;
+      Executive ex(*own, *backend, log, ro);
+      SimRun r;
+      r.index = i;
+      r.outcome = ex.run();
+      r.oracle_length = oracle_length(*own, sc, ro.cycles);
+      r.perception_ms = r.outcome.perception_ms;
+      runs[i] = r;
+      std::lock_guard<std::mutex> lock(done_mu);
+      ++done;
+      if (progress) progress(done);
+    }
+  };
+  int jobs = std::max(1, std::min(options.jobs, options.runs));
+  if (jobs == 1) {
+    worker();
+  } else {
+    std::vector<std::thread> threads;
+    for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+    for (std::thread& t : threads) t.join();
+  }
+  return runs;
+}
+
+}  // namespace vrpc::executive

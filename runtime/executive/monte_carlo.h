@@ -1,0 +1,49 @@
+// Monte Carlo runs of a bundle (`vrpc sim`): randomized variations of a
+// scenario (backends/scenario_variation.h) executed on the kinematic backend,
+// with the path length of a full-knowledge oracle for comparison.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "runtime/backends/scenario.h"
+#include "runtime/backends/scenario_variation.h"
+#include "runtime/executive/executive.h"
+
+namespace vrpc::executive {
+
+/// The series.
+struct SimOptions {
+  int runs = 20;                         ///< number of runs
+  std::uint64_t seed = 1;                ///< seeds every variation
+  int jobs = 1;                          ///< threads
+  RunOptions run;                        ///< the executive's options (cycles, time limit, ...)
+  backends::VariationOptions variation;  ///< how much each run differs
+};
+
+/// One run of the series.
+struct SimRun {
+  int index = 0;             ///< 0-based
+  Outcome outcome;           ///< how it ended
+  double oracle_length = 0;  ///< metres an oracle that knows the true world drives (inf: none)
+  double perception_ms = 0;  ///< mean perception time per frame
+};
+
+/// The seed of run `index` of a series seeded with `seed`.
+std::uint64_t run_seed(std::uint64_t seed, int index);
+
+/// The path length of a full-knowledge oracle: the NBA path re-chosen over
+/// the true instances at time 0 (every one where it really is), as many
+/// accepting visits as the executive's completion needs (1 + cycles, or 1
+/// when the first one reaches an accepting sink). Moving people count at
+/// their start position. Infinity when the true world has no way.
+double oracle_length(const MissionModel& mission, const backends::Scenario& truth, int cycles);
+
+/// Runs the series; `progress(done)` is called (from the calling thread's
+/// lock) after each run. Deterministic: run i depends only on (seed, i).
+std::vector<SimRun> monte_carlo(const MissionModel& mission, const backends::Scenario& base,
+                                const SimOptions& options,
+                                const std::function<void(int done)>& progress = {});
+
+}  // namespace vrpc::executive
