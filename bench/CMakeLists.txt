@@ -19,3 +19,7 @@ target_compile_definitions(bench_planner PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOUR
 # frame and DBSCAN on 50k points (see bench/bench_perception.cc).
 add_executable(bench_perception bench_perception.cc)
 target_link_libraries(bench_perception PRIVATE vrpc_perception)
+
+# bench_locomotion: the MuJoCo A1 against the locomotion targets (see bench/bench_locomotion.cc).
+add_executable(bench_locomotion bench_locomotion.cc)
+target_link_libraries(bench_locomotion PRIVATE vrpc_backends vrpc_control)

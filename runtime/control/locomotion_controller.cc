@@ -104,6 +104,7 @@ void LocomotionController::solve_mpc(const RobotState& s, const Eigen::Vector3d&
   const auto table = gait_.contact_table(mpc_.params().horizon, dt_mpc);
   const MpcResult r = mpc_.solve(x0, c, table, feet_w);
   stats_.mpc_ms.push_back(r.solve_ms);
+  stats_.mpc_cpu_ms.push_back(r.cpu_ms);
   if (r.ok) {
     force_ = r.force;
   } else {

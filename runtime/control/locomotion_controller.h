@@ -53,9 +53,10 @@ struct ControllerParams {
 
 /// Counters and timings since construction.
 struct ControllerStats {
-  std::vector<double> mpc_ms;  ///< wall time of every MPC solve, ms
-  int mpc_failures = 0;        ///< solves Ipopt did not finish (the previous forces were kept)
-  int gait_switches = 0;       ///< gait changes that took effect
+  std::vector<double> mpc_ms;      ///< wall time of every MPC solve, ms
+  std::vector<double> mpc_cpu_ms;  ///< CPU time of every MPC solve, ms
+  int mpc_failures = 0;            ///< solves Ipopt did not finish (the previous forces were kept)
+  int gait_switches = 0;           ///< gait changes that took effect
 };
 
 /// The controller. `update` is called at the leg-control rate (500–1000 Hz).

@@ -9,6 +9,7 @@
 #include <coin/IpSolveStatistics.hpp>
 #include <coin/IpTNLP.hpp>
 #include <cstdlib>
+#include <ctime>
 
 namespace vrpc::control {
 namespace {
@@ -270,6 +271,8 @@ MpcResult SrbMpc::solve(const SrbState& s0, const MpcCommand& cmd,
                         const std::array<Eigen::Vector3d, 4>& feet) {
   assert(!contacts.empty());
   const auto start = std::chrono::steady_clock::now();
+  timespec cpu0{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu0);
   SrbQp& qp = *impl_->qp;
   const int n = params_.horizon;
   const double dt = params_.dt;
@@ -373,6 +376,9 @@ MpcResult SrbMpc::solve(const SrbState& s0, const MpcCommand& cmd,
   }
   if (IsValid(impl_->app->Statistics()))
     res.iterations = impl_->app->Statistics()->IterationCount();
+  timespec cpu1{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &cpu1);
+  res.cpu_ms = 1e3 * (cpu1.tv_sec - cpu0.tv_sec) + 1e-6 * (cpu1.tv_nsec - cpu0.tv_nsec);
   res.solve_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return res;

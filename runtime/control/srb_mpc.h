@@ -52,6 +52,7 @@ struct MpcResult {
   bool ok = false;                       ///< Ipopt reported success
   std::array<Eigen::Vector3d, 4> force;  ///< first-step force of each foot on the ground's
                                          ///< reaction, world frame (the force *on* the robot), N
+  double cpu_ms = 0;                     ///< CPU time of the solve (this thread)
   double solve_ms = 0;                   ///< wall time of the solve
   int iterations = 0;                    ///< Ipopt iterations
   double cost = 0;                       ///< objective value
