@@ -4,7 +4,9 @@
 #include <cmath>
 #include <deque>
 #include <limits>
+#include <map>
 
+#include "runtime/control/gait_selector.h"
 #include "runtime/executive/router.h"
 #include "runtime/perception/perception.h"
 
@@ -111,9 +113,9 @@ struct Executive::Impl {
   double blocked_since = -1;  // the backend has reported kBlocked since then
   double recover_until = -1;  // backing off until then
 
-  // Gait selection with hysteresis.
-  control::GaitKind gait_wanted = control::GaitKind::kTrot;
-  double gait_wanted_since = 0;
+  // Gait selection (control::GaitSelector: the paper's rule with hysteresis).
+  control::GaitSelector gait_selector;
+  std::map<std::string, double> still_since;  // person id → since when it has not moved
 
   // Logging and statistics.
   double last_pose_log = -kInf;
@@ -706,30 +708,25 @@ struct Executive::Impl {
     return cmd;
   }
 
-  control::GaitKind gait_for_scene(std::string& reason) const {
+  /// What the gait selector needs: stairs ahead, the people seen lately.
+  control::SceneObservation scene() {
+    control::SceneObservation obs;
     world::Pose2 pose = ex.backend_.pose();
-    for (double ahead : {0.0, 0.5, 1.0, 1.5}) {
+    for (double ahead = 0; ahead <= 2.0 + 1e-9; ahead += 0.1) {
       Point p{pose.x + ahead * std::cos(pose.yaw), pose.y + ahead * std::sin(pose.yaw)};
       if (const world::TerrainArea* a = mission.world().terrain_at(p)) {
-        reason = (a->kind == world::TerrainKind::kStairs ? "stairs '" : "rough ground '") +
-                 a->name + "' ahead";
-        return control::GaitKind::kWalk;
+        obs.stairs_ahead = ahead;
+        obs.stairs_name = a->name;
+        break;
       }
     }
-    int moving = 0;
     for (const KnownInstance& k : ex.knowledge_.instances()) {
-      if (!ex.knowledge_.observed(k, now())) continue;
-      double d = world::distance(k.position, pose.position());
-      if (d > 2.5) continue;
-      if (k.moving)
-        ++moving;
-      else if (is_person(k.object_class)) {
-        reason = "a resting " + k.object_class + " (" + k.id + ") nearby";
-        return control::GaitKind::kWalk;
-      }
+      if (!is_person(k.object_class) || k.missing || k.last_seen < now() - 2.0) continue;
+      double& since = still_since[k.id];
+      if (k.moving || since == 0) since = now();
+      obs.people.push_back({world::distance(k.position, pose.position()), k.moving, now() - since});
     }
-    reason = moving >= 2 ? "several moving people around" : "flat ground";
-    return control::GaitKind::kTrot;
+    return obs;
   }
 
   /// Perception: observations and world-model changes into the knowledge.
@@ -867,15 +864,11 @@ Outcome Executive::run() {
       }
       continue;
     }
-    std::string why;
-    control::GaitKind want = m.gait_for_scene(why);
-    if (want != m.gait_wanted) m.gait_wanted = want, m.gait_wanted_since = t;
-    // A new gait must be wanted for a while (walk → trot longer: stay quiet).
-    double hold = want == control::GaitKind::kWalk ? 0.3 : 2.0;
-    if (want != gait && t - m.gait_wanted_since >= hold) {
-      backend_.request_gait(want);
-      gait = want;
-      m.emit("gait", {{"gait", control::to_string(want)}, {"reason", why}});
+    control::GaitDecision gd = m.gait_selector.update(m.scene(), t);
+    if (gd.gait != gait) {
+      backend_.request_gait(gd.gait);
+      gait = gd.gait;
+      m.emit("gait", {{"gait", control::to_string(gd.gait)}, {"reason", gd.reason}});
     }
     backend_.command(cmd);
     backends::StepStatus st = backend_.step(opt_.dt);
