@@ -5,6 +5,7 @@
 #include <deque>
 #include <limits>
 #include <map>
+#include <sstream>
 
 #include "runtime/control/gait_selector.h"
 #include "runtime/executive/router.h"
@@ -825,7 +826,9 @@ Outcome Executive::run() {
   while (!m.finished) {
     double t = m.now();
     if (t >= opt_.time_limit) {
-      m.finish(OutcomeKind::kTimeout, "the time limit of " + std::to_string(opt_.time_limit) +
+      std::ostringstream limit;
+      limit << opt_.time_limit;
+      m.finish(OutcomeKind::kTimeout, "the time limit of " + limit.str() +
                                           " s passed with " + std::to_string(m.out.cycles) +
                                           " cycle(s) done, NBA state " + std::to_string(m.q));
       break;
