@@ -22,4 +22,5 @@ target_link_libraries(bench_perception PRIVATE vrpc_perception)
 
 # bench_locomotion: the MuJoCo A1 against the locomotion targets (see bench/bench_locomotion.cc).
 add_executable(bench_locomotion bench_locomotion.cc)
-target_link_libraries(bench_locomotion PRIVATE vrpc_backends vrpc_control)
+target_link_libraries(bench_locomotion PRIVATE vrpc_backends vrpc_control vrpc_world)
+target_compile_definitions(bench_locomotion PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

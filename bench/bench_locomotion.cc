@@ -3,7 +3,9 @@
 // real time on one core, trot tracks 0.5 m/s with < 10% error, walk climbs stairs, gait switches
 // without a fall, no falls over 20 seeds with small pushes. Prints a Markdown table.
 //
-//   bench_locomotion [--quick]    (--quick: 5 push seeds instead of 20, shorter runs)
+//   bench_locomotion [--quick | --hospital]
+//   (--quick: 5 push seeds instead of 20, a shorter trot run; --hospital: only the large
+//   hospital's flight)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -12,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "compiler/world/map_loader.h"
 #include "runtime/backends/mujoco_backend.h"
 
 namespace {
@@ -76,7 +79,35 @@ const char* ok(bool b) {
 
 }  // namespace
 
+/// Walk up the large hospital's flight (rise 1.5 m: 15 steps of 10 cm, tread 0.4 m) from its foot.
+Run hospital_flight() {
+  const auto parse = vrpc::world::load_map_file(VRPC_SOURCE_DIR "/maps/hospital_large.yaml");
+  if (!parse.map) {
+    std::fprintf(stderr, "bench_locomotion: cannot load maps/hospital_large.yaml\n");
+    return {};
+  }
+  vrpc::world::Map m = *parse.map;
+  m.robot.start = {21.5, 2.3, M_PI / 2};  // 0.7 m before the first step, facing up the flight
+  MujocoOptions o;
+  o.gait = GaitKind::kWalk;
+  MujocoBackend sim(m, o);
+  sim.command({0.3, 0, 0});
+  return run(sim, 40, [](double) {});
+}
+
+void print_hospital(const Run& h) {
+  std::printf(
+      "| walk 0.3 m/s up the large hospital's flight (15 × 10 cm, tread 0.4 m) in 40 s | "
+      "%.2f m of 1.50 m%s | all | %s |\n",
+      h.climbed, h.fell ? (" (fell at " + std::to_string(h.fell_at) + " s)").c_str() : "",
+      ok(!h.fell && h.climbed >= 1.5 - 1e-6));
+}
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "--hospital") == 0) {
+    print_hospital(hospital_flight());
+    return 0;
+  }
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
   const int seeds = quick ? 5 : 20;
   const double trot_s = quick ? 6 : 10;
@@ -118,6 +149,8 @@ int main(int argc, char** argv) {
     if (!r.fell) push_vx_err_max = std::max(push_vx_err_max, std::abs(r.vx_mean - 0.5) / 0.5);
   }
 
+  const Run h = hospital_flight();
+
   std::printf("| measure | value | target | met |\n|---|---|---|---|\n");
   std::printf("| MPC solve CPU time, trot (median / p99 / max) | %.1f / %.1f / %.1f ms | — | — |\n",
               pct(t.mpc_cpu, 0.5), pct(t.mpc_cpu, 0.99), pct(t.mpc_cpu, 1.0));
@@ -143,5 +176,6 @@ int main(int argc, char** argv) {
       "%s |\n",
       falls, seeds, ok(falls == 0));
   std::printf("| worst vx error among pushed runs | %.1f%% | — | — |\n", 100 * push_vx_err_max);
+  print_hospital(h);
   return 0;
 }

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -70,42 +69,6 @@ int run_gait_test(const GaitTestOptions& o) {
   mo.gait = *gait;
   mo.push_force = o.push;
   mo.seed = o.seed;
-  if (const char* tune = std::getenv("VRPC_TUNE")) {  // TEMP tuning hook
-    std::string t = tune;
-    std::size_t pos = 0;
-    while (pos < t.size()) {
-      std::size_t e = t.find(',', pos);
-      if (e == std::string::npos) e = t.size();
-      const std::string kv = t.substr(pos, e - pos);
-      const std::size_t eq = kv.find('=');
-      const std::string k = kv.substr(0, eq);
-      const double v = std::stod(kv.substr(eq + 1));
-      auto& c = mo.controller;
-      if (k == "kp")
-        c.kp_swing = v;
-      else if (k == "kd")
-        c.kd_swing = v;
-      else if (k == "kds")
-        c.kd_stance = v;
-      else if (k == "h")
-        c.swing_height = v;
-      else if (k == "fg")
-        c.foothold_gain = v;
-      else if (k == "alpha")
-        c.mpc.alpha = v;
-      else if (k.size() > 1 && k[0] == 'q')
-        c.mpc.q[std::stoi(k.substr(1))] = v;
-      else if (k == "mpe")
-        c.max_position_error = v;
-      else if (k == "ti")
-        c.tilt_integral = v;
-      else if (k == "mdt")
-        c.mpc_dt = v;
-      else if (k == "rate")
-        c.mpc_period = 1.0 / v;
-      pos = e + 1;
-    }
-  }
   backends::MujocoBackend sim(backends::test_map(stairs), mo);
   sim.command({o.speed, 0, o.yaw_rate});
 
