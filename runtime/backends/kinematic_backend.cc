@@ -17,12 +17,6 @@ double finite_or_zero(double v) {
   return std::isfinite(v) ? v : 0.0;
 }
 
-std::vector<std::string> classes_by_index(const Scenario& s) {
-  std::vector<std::string> out;
-  for (const SimInstance& i : s.instances) out.push_back(i.object_class);
-  return out;
-}
-
 /// Distance from p to the footprint of a shape centred at c (negative inside).
 double shape_distance(const Shape& sh, world::Point c, world::Point p) {
   if (sh.kind == Shape::kCylinder) return world::distance(p, c) - sh.radius;
@@ -39,10 +33,7 @@ double shape_distance(const Shape& sh, world::Point c, world::Point p) {
 KinematicBackend::KinematicBackend(Scenario scenario)
     : scenario_(std::move(scenario)),
       world_(scenario_.map),
-      scene_(scenario_.map, scenario_.heights),
-      camera_(scenario_.camera, scene_),
-      detector_(scenario_.detector, classes_by_index(scenario_), scenario_.classes()),
-      rng_(scenario_.seed),
+      sensors_(scenario_),
       pose_(scenario_.start) {}
 
 std::unique_ptr<KinematicBackend> KinematicBackend::from_file(const std::string& path) {
@@ -143,43 +134,16 @@ StepStatus KinematicBackend::step(double dt) {
   return status;
 }
 
-void KinematicBackend::place_objects() {
-  std::vector<PlacedObject> objs;
-  for (std::size_t i = 0; i < scenario_.instances.size(); ++i) {
-    const SimInstance& si = scenario_.instances[i];
-    if (!si.present_at(time_)) continue;
-    objs.push_back({static_cast<int>(i), si.position_at(time_), si.shape, si.colour});
-  }
-  scene_.set_objects(std::move(objs));
-}
-
 CameraRender KinematicBackend::render_now() {
-  place_objects();
-  return camera_.render(pose_, time_, nullptr);
+  return sensors_.render_now(pose_, time_);
 }
 
 std::optional<perception::Frame> KinematicBackend::capture() {
-  double due = next_frame_ / scenario_.camera.rate;
-  if (time_ + 1e-9 < due) return std::nullopt;
-  next_frame_ = static_cast<long>(std::floor(time_ * scenario_.camera.rate + 1e-9)) + 1;
-  place_objects();
-  CameraRender r = camera_.render(pose_, time_, &rng_);
-  r.frame.boxes = detector_.detect(r, rng_);
-  return std::move(r.frame);
+  return sensors_.capture(pose_, time_);
 }
 
 std::vector<TrueInstance> KinematicBackend::truth() const {
-  std::vector<TrueInstance> out;
-  for (const SimInstance& si : scenario_.instances) {
-    TrueInstance t;
-    t.id = si.id;
-    t.object_class = si.object_class;
-    t.position = si.position_at(time_);
-    t.present = si.present_at(time_);
-    t.moving = t.present && si.moving_at(time_);
-    out.push_back(std::move(t));
-  }
-  return out;
+  return sensors_.truth(time_);
 }
 
 }  // namespace vrpc::backends

@@ -15,6 +15,7 @@
 #include "runtime/backends/backend.h"
 #include "runtime/backends/prism_scene.h"
 #include "runtime/backends/scenario.h"
+#include "runtime/backends/scenario_sensors.h"
 #include "runtime/backends/sim_camera.h"
 #include "runtime/backends/sim_detector.h"
 
@@ -70,9 +71,9 @@ class KinematicBackend : public Backend {
   /// The map's world model (collision, regions).
   const world::World& world() const { return world_; }
   /// The camera.
-  const SimCamera& camera() const { return camera_; }
+  const SimCamera& camera() const { return sensors_.camera(); }
   /// The detector.
-  const SimDetector& detector() const { return detector_; }
+  const SimDetector& detector() const { return sensors_.detector(); }
   /// A noise-free render at the current pose and time, without consuming
   /// randomness or the camera's schedule (tests, oracles, pictures).
   CameraRender render_now();
@@ -81,22 +82,17 @@ class KinematicBackend : public Backend {
   bool touches_object(world::Point p) const;
 
  private:
-  void place_objects();
   double object_clearance(world::Point p) const;
   bool blocked_move(world::Point a, world::Point b, double margin) const;
 
   Scenario scenario_;
   world::World world_;
-  PrismScene scene_;
-  SimCamera camera_;
-  SimDetector detector_;
-  std::mt19937_64 rng_;
+  ScenarioSensors sensors_;
   double time_ = 0;
   world::Pose2 pose_;
   VelocityCommand command_;
   VelocityCommand velocity_;
   control::GaitKind gait_ = control::GaitKind::kTrot;
-  long next_frame_ = 0;  // index of the next due frame: due at next_frame_ / rate
 };
 
 }  // namespace vrpc::backends
