@@ -113,10 +113,10 @@ int run_gait_test(const GaitTestOptions& o) {
   const double cmd_mean = samples ? cmd_sum / samples : 0;
   const double cpu = sim.controller_cpu_s() + sim.simulator_cpu_s();
 
-  std::printf(
-      "gait-test: %s, %.2f m/s, %s, %.1f s%s\n", o.gait.c_str(), o.speed, o.terrain.c_str(),
-      o.duration,
-      o.switch_at >= 0 ? (", switch at " + std::to_string(o.switch_at) + " s").c_str() : "");
+  std::printf("gait-test: %s, %.2f m/s, %s, %.1f s", o.gait.c_str(), o.speed, o.terrain.c_str(),
+              o.duration);
+  if (o.switch_at >= 0) std::printf(", switch at %.1f s", o.switch_at);
+  std::printf("\n");
   if (samples) {
     std::printf("  vx: commanded %.3f m/s (mean in force %.3f), mean %.3f m/s after %.1f s",
                 o.speed, cmd_mean, vx_mean, settle);
