@@ -1,6 +1,7 @@
 #include "compiler/cli/run_setup.h"
 
 #include "runtime/backends/kinematic_backend.h"
+#include "runtime/backends/mujoco_scenario_backend.h"
 #include "runtime/backends/scenario_loader.h"
 
 namespace vrpc::cli {
@@ -21,7 +22,8 @@ void add_run_options(CLI::App& app, RunCliOptions& o) {
 std::unique_ptr<backends::Backend> make_backend(const std::string& name,
                                                 const backends::Scenario& scenario) {
   if (name == "kinematic") return std::make_unique<backends::KinematicBackend>(scenario);
-  throw std::invalid_argument("unknown backend '" + name + "' (valid: kinematic)");
+  if (name == "mujoco") return std::make_unique<backends::MujocoScenarioBackend>(scenario);
+  throw std::invalid_argument("unknown backend '" + name + "' (valid: kinematic, mujoco)");
 }
 
 std::optional<RunSetup> make_run_setup(const RunCliOptions& o, const GlobalOptions& g) {
@@ -43,6 +45,11 @@ std::optional<RunSetup> make_run_setup(const RunCliOptions& o, const GlobalOptio
   } catch (const std::exception& e) {
     print_error(e.what());
     return std::nullopt;
+  }
+  if (o.backend == "mujoco") {
+    // What the A1's controller tracks well (vrpc gait-test; docs/BENCHMARKS.md).
+    s.options.max_speed = 0.45;
+    s.options.max_yaw_rate = 0.7;
   }
   s.options.cycles = o.cycles;
   s.options.time_limit = o.time_limit > 0 ? o.time_limit : s.scenario.time_limit;
