@@ -48,11 +48,6 @@ int run_sim(SimCliOptions& o, const GlobalOptions& g) {
     print_error("give the bundle: vrpc sim --bundle B --scenario S");
     return kError;
   }
-  if (o.run.backend != "kinematic") {
-    print_error("vrpc sim runs the kinematic backend only (got '" + o.run.backend +
-                "'; valid: kinematic)");
-    return kError;
-  }
   std::optional<RunSetup> setup = make_run_setup(o.run, g);
   if (!setup) return kError;
   executive::SimOptions so;
@@ -125,14 +120,12 @@ Action register_sim(CLI::App& app, const GlobalOptions& g) {
   app.add_option("--scenario", o->run.scenario, "Base scenario (docs/SCENARIO.md)")->required();
   app.add_option("--runs", o->runs, "Number of randomized runs")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, 1000000));
   app.add_option("--seed", o->seed, "Seed of the variations")->capture_default_str();
-  app.add_option("--jobs,-j", o->jobs, "Threads")
-      ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+  app.add_option("--jobs,-j", o->jobs, "Threads")->capture_default_str()->check(CLI::Range(1, 256));
   app.add_option("--cycles", o->run.cycles, "Suffix cycles per run (0: until the time limit)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1000000));
   app.add_option("--time-limit", o->run.time_limit, "Seconds per run (default: the scenario's)");
   app.add_option("--csv", o->csv, "Write one line per run to this CSV file");
   app.footer(

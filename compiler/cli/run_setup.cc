@@ -14,7 +14,7 @@ void add_run_options(CLI::App& app, RunCliOptions& o) {
       ->capture_default_str();
   app.add_option("--cycles", o.cycles, "Suffix cycles to complete (0: until the time limit)")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0, 1000000));
   app.add_option("--time-limit", o.time_limit, "Seconds (default: the scenario's time_limit)");
   app.add_option("--seed", o.seed, "Random seed (default: the scenario's seed)");
 }
@@ -48,8 +48,8 @@ std::optional<RunSetup> make_run_setup(const RunCliOptions& o, const GlobalOptio
   }
   if (o.backend == "mujoco") {
     // What the A1's controller tracks well (vrpc gait-test; docs/BENCHMARKS.md).
-    s.options.max_speed = 0.45;
-    s.options.max_yaw_rate = 0.7;
+    s.options.max_speed = 0.35;
+    s.options.max_yaw_rate = 0.5;
   }
   s.options.cycles = o.cycles;
   s.options.time_limit = o.time_limit > 0 ? o.time_limit : s.scenario.time_limit;

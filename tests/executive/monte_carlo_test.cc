@@ -1,0 +1,57 @@
+#include "runtime/executive/monte_carlo.h"
+
+#include <gtest/gtest.h>
+
+#include "fixtures.h"
+#include "runtime/backends/scenario_loader.h"
+
+namespace vrpc::executive {
+namespace {
+
+backends::Scenario scenario(const std::string& name) {
+  return backends::load_scenario_or_throw(std::string(VRPC_SOURCE_DIR) + "/examples/scenarios/" +
+                                          name + ".yaml");
+}
+
+TEST(MonteCarlo, DeterministicAndIndependentOfThreads) {
+  MissionModel m = testing::model_of("lab");
+  SimOptions o;
+  o.runs = 3;
+  o.seed = 11;
+  o.run.time_limit = 200;
+  o.jobs = 1;
+  std::vector<SimRun> a = monte_carlo(m, scenario("lab_paper"), o);
+  o.jobs = 2;
+  int calls = 0;
+  std::vector<SimRun> b = monte_carlo(m, scenario("lab_paper"), o, [&](int) { ++calls; });
+  EXPECT_EQ(calls, 3);
+  ASSERT_EQ(a.size(), 3u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].index, static_cast<int>(i));
+    EXPECT_EQ(a[i].outcome.kind, b[i].outcome.kind) << i;
+    EXPECT_DOUBLE_EQ(a[i].outcome.path_length, b[i].outcome.path_length) << i;
+    EXPECT_DOUBLE_EQ(a[i].oracle_length, b[i].oracle_length) << i;
+  }
+  // Different seeds give different worlds.
+  EXPECT_NE(run_seed(11, 0), run_seed(11, 1));
+  EXPECT_NE(run_seed(11, 0), run_seed(12, 0));
+}
+
+TEST(MonteCarlo, OracleKnowsTheTrueWorld) {
+  MissionModel m = testing::model_of("lab");
+  backends::Scenario truth = scenario("lab_paper");  // water and bag in A, by the start
+  backends::Scenario as_map = backends::scenario_from_map(truth.map);
+  double near = oracle_length(m, truth, 1);
+  double far = oracle_length(m, as_map, 1);
+  EXPECT_TRUE(std::isfinite(near));
+  EXPECT_TRUE(std::isfinite(far));
+  EXPECT_LT(near, far);  // the true objects are closer to the start than the map's
+  // Nothing where the task needs it: no way at all.
+  backends::Scenario none = truth;
+  for (backends::SimInstance& si : none.instances)
+    if (si.object_class == "water") si.absent = true;
+  EXPECT_TRUE(std::isinf(oracle_length(m, none, 1)));
+}
+
+}  // namespace
+}  // namespace vrpc::executive
