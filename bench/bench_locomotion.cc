@@ -3,13 +3,14 @@
 // real time on one core, trot tracks 0.5 m/s with < 10% error, walk climbs stairs, gait switches
 // without a fall, no falls over 20 seeds with small pushes. Prints a Markdown table.
 //
-//   bench_locomotion [--quick | --hospital]
+//   bench_locomotion [--quick | --hospital [SPEED]]
 //   (--quick: 5 push seeds instead of 20, a shorter trot run; --hospital: only the large
 //   hospital's flight)
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -80,7 +81,7 @@ const char* ok(bool b) {
 }  // namespace
 
 /// Walk up the large hospital's flight (rise 1.5 m: 15 steps of 10 cm, tread 0.4 m) from its foot.
-Run hospital_flight() {
+Run hospital_flight(double speed) {
   const auto parse = vrpc::world::load_map_file(VRPC_SOURCE_DIR "/maps/hospital_large.yaml");
   if (!parse.map) {
     std::fprintf(stderr, "bench_locomotion: cannot load maps/hospital_large.yaml\n");
@@ -91,21 +92,22 @@ Run hospital_flight() {
   MujocoOptions o;
   o.gait = GaitKind::kWalk;
   MujocoBackend sim(m, o);
-  sim.command({0.3, 0, 0});
+  sim.command({speed, 0, 0});
   return run(sim, 40, [](double) {});
 }
 
-void print_hospital(const Run& h) {
+void print_hospital(const Run& h, double speed) {
   std::printf(
-      "| walk 0.3 m/s up the large hospital's flight (15 × 10 cm, tread 0.4 m) in 40 s | "
+      "| walk %.2f m/s up the large hospital's flight (15 × 10 cm, tread 0.4 m) in 40 s | "
       "%.2f m of 1.50 m%s | all | %s |\n",
-      h.climbed, h.fell ? (" (fell at " + std::to_string(h.fell_at) + " s)").c_str() : "",
+      speed, h.climbed, h.fell ? (" (fell at " + std::to_string(h.fell_at) + " s)").c_str() : "",
       ok(!h.fell && h.climbed >= 1.5 - 1e-6));
 }
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "--hospital") == 0) {
-    print_hospital(hospital_flight());
+    const double v = argc > 2 ? std::atof(argv[2]) : 0.3;
+    print_hospital(hospital_flight(v), v);
     return 0;
   }
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
@@ -149,7 +151,7 @@ int main(int argc, char** argv) {
     if (!r.fell) push_vx_err_max = std::max(push_vx_err_max, std::abs(r.vx_mean - 0.5) / 0.5);
   }
 
-  const Run h = hospital_flight();
+  const Run h = hospital_flight(0.3);
 
   std::printf("| measure | value | target | met |\n|---|---|---|---|\n");
   std::printf("| MPC solve CPU time, trot (median / p99 / max) | %.1f / %.1f / %.1f ms | — | — |\n",
@@ -176,6 +178,6 @@ int main(int argc, char** argv) {
       "%s |\n",
       falls, seeds, ok(falls == 0));
   std::printf("| worst vx error among pushed runs | %.1f%% | — | — |\n", 100 * push_vx_err_max);
-  print_hospital(h);
+  print_hospital(h, 0.3);
   return 0;
 }
