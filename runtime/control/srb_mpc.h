@@ -49,13 +49,14 @@ struct MpcParams {
 
 /// One solve's outcome.
 struct MpcResult {
-  bool ok = false;                       ///< Ipopt reported success
-  std::array<Eigen::Vector3d, 4> force;  ///< first-step force of each foot on the ground's
-                                         ///< reaction, world frame (the force *on* the robot), N
-  double cpu_ms = 0;                     ///< CPU time of the solve (this thread)
-  double solve_ms = 0;                   ///< wall time of the solve
-  int iterations = 0;                    ///< Ipopt iterations
-  double cost = 0;                       ///< objective value
+  bool ok = false;  ///< Ipopt reported success
+  /// First-step ground reaction force at each foot (the force the ground exerts on the robot),
+  /// world frame, N; zero for swing feet.
+  std::array<Eigen::Vector3d, 4> force;
+  double cpu_ms = 0;    ///< CPU time of the solve (this thread)
+  double solve_ms = 0;  ///< wall time of the solve
+  int iterations = 0;   ///< Ipopt iterations
+  double cost = 0;      ///< objective value
 };
 
 /// The MPC. Decision variables are the states x_1..x_N and forces u_0..u_{N−1} (24·N); the
