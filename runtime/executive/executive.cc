@@ -63,7 +63,16 @@ bool is_true(const automata::CubeGuard& g) {
 
 struct Executive::Impl {
   Impl(Executive& ex)
-      : ex(ex), mission(ex.mission_), grid(mission.world()), perception({}, priors(mission)) {}
+      : ex(ex), mission(ex.mission_), grid(mission.world()), perception(config(), priors(mission)) {}
+
+  /// Perception's parameters for the executive: a person seen away from the
+  /// known one is a new person unless the known one was found missing (so a
+  /// second nurse in the corridor does not drag the map's nurse out of A).
+  static perception::PerceptionConfig config() {
+    perception::PerceptionConfig c;
+    c.world.relocate_movables = false;
+    return c;
+  }
 
   /// The map's instances as perception's priors.
   static std::vector<perception::PriorInstance> priors(const MissionModel& m) {
@@ -113,6 +122,8 @@ struct Executive::Impl {
   std::vector<DiscObstacle> people;
   double blocked_since = -1;  // the backend has reported kBlocked since then
   double recover_until = -1;  // backing off until then
+  int contacts_here = 0;      // contacts in a row near the same place
+  Point last_contact{kInf, kInf};
 
   // Gait selection (control::GaitSelector: the paper's rule with hysteresis).
   control::GaitSelector gait_selector;
@@ -635,6 +646,11 @@ struct Executive::Impl {
       bool recent = k.last_seen >= now() - keep;
       bool fixed_prior = k.prior && !is_person(k.object_class);
       if (recent || fixed_prior) people.push_back({k.position, inflate});
+      // Where it was seen, when that differs (a fixed object off its map
+      // position): a point of its visible surface, so the footprint and a
+      // margin keep the robot off it.
+      if (!std::isnan(k.seen_at.x) && world::distance(k.seen_at, k.position) > 0.05)
+        people.push_back({k.seen_at, mission.world().footprint_radius() + 0.1});
     }
   }
 
@@ -644,7 +660,27 @@ struct Executive::Impl {
     update_obstacles();
     // Recovery: after touching something, back off a little, then re-plan.
     if (now() < recover_until) {
-      cmd.vx = -0.2;
+      // Away from the nearest obstacle disc (or toward free space), in the
+      // robot's frame: the A1 may step sideways and back.
+      world::Pose2 pose = ex.backend_.pose();
+      Point x = pose.position(), away{-std::cos(pose.yaw), -std::sin(pose.yaw)};
+      double best = 1.2;
+      for (const DiscObstacle& d : people) {
+        double dd = world::distance(x, d.centre);
+        if (dd < best && dd > 1e-6) best = dd, away = (1.0 / dd) * (x - d.centre);
+      }
+      if (best >= 1.2)
+        if (std::optional<int> c = grid.nearest_free(x, 1.0, people)) {
+          Point f = grid.centre(*c) - x;
+          if (world::norm(f) > 1e-6) away = (1.0 / world::norm(f)) * f;
+        }
+      // Repeated contacts at one place: turn the escape direction by 90° each time.
+      double turn = M_PI / 2 * (contacts_here % 4);
+      away = {std::cos(turn) * away.x - std::sin(turn) * away.y,
+              std::sin(turn) * away.x + std::cos(turn) * away.y};
+      double c = std::cos(pose.yaw), sn = std::sin(pose.yaw);
+      cmd.vx = 0.25 * (c * away.x + sn * away.y);
+      cmd.vy = 0.25 * (-sn * away.x + c * away.y);
       return cmd;
     }
     const StepTarget& t = plan.front().target;
@@ -771,6 +807,8 @@ void Executive::Impl::handle_frame(const perception::Frame& frame) {
   json objects = json::array();
   for (const perception::Observation& o : r.observations) {
     Point at{o.position.x(), o.position.y()};
+    if (!o.instance_id.empty())
+      if (KnownInstance* seen = k.find(o.instance_id)) seen->seen_at = at;
     std::string id;
     for (const perception::Instance& inst : perception.world().instances())
       if (inst.track_id == o.track_id) id = inst.info.id;
@@ -879,8 +917,11 @@ Outcome Executive::run() {
       if (m.blocked_since < 0) m.blocked_since = t;
       if (t - m.blocked_since > 0.4 && m.recover_until < t) {
         m.recover_until = t + 0.8;
+        Point here = m.pos();
+        m.contacts_here = world::distance(here, m.last_contact) < 0.3 ? m.contacts_here + 1 : 0;
+        m.last_contact = here;
         m.path.clear();
-        m.emit("contact", {{"at", xy(m.pos())}, {"action", "back off and re-plan"}});
+        m.emit("contact", {{"at", xy(m.pos())}, {"action", "step away and re-plan"}});
       }
     } else {
       m.blocked_since = -1;

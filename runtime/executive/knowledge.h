@@ -22,6 +22,11 @@ struct KnownInstance {
   bool missing = false;       ///< looked for at its position and not found
   double missing_since = -1;  ///< when the gate gave it up (sightings after it clear `missing`)
   bool moving = false;        ///< perception's drift classification, last frame
+  /// Where perception last saw it (its surface as seen; NaN until seen):
+  /// the local planner keeps clear of this, which for fixed objects may
+  /// differ from the map's position.
+  world::Point seen_at{std::numeric_limits<double>::quiet_NaN(),
+                       std::numeric_limits<double>::quiet_NaN()};
   double last_seen = -std::numeric_limits<double>::infinity();  ///< seconds; -inf: never
 };
 
