@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <mutex>
 #include <thread>
 
@@ -40,7 +41,32 @@ std::uint64_t run_seed(std::uint64_t seed, int index) {
 }
 
 double oracle_length(const MissionModel& mission, const backends::Scenario& truth, int cycles) {
-  NavGrid grid(mission.world());
+  // The true free space: the map's, less the solid objects that stand still
+  // (an extra can in a doorway closes it for the oracle too).
+  world::Map map = mission.world().map();
+  for (const backends::SimInstance& si : truth.instances) {
+    if (!si.solid || si.route || !si.present_at(0)) continue;
+    world::Obstacle ob;
+    ob.name = si.id;
+    const backends::Shape& sh = si.shape;
+    if (sh.kind == backends::Shape::kCylinder) {
+      for (int k = 0; k < 8; ++k) {
+        double a = 2 * M_PI * k / 8, r = sh.radius / std::cos(M_PI / 8);  // circumscribed
+        ob.polygon.push_back({si.position.x + r * std::cos(a), si.position.y + r * std::sin(a)});
+      }
+    } else {
+      double c = std::cos(sh.yaw), s = std::sin(sh.yaw), hx = 0.5 * sh.size_x, hy = 0.5 * sh.size_y;
+      for (auto [u, v] : {std::pair{-hx, -hy}, {hx, -hy}, {hx, hy}, {-hx, hy}})
+        ob.polygon.push_back({si.position.x + c * u - s * v, si.position.y + s * u + c * v});
+    }
+    map.obstacles.push_back(std::move(ob));
+  }
+  std::unique_ptr<world::World> true_world;
+  {
+    std::lock_guard<std::mutex> lock(build_mutex());  // World construction is serialized
+    true_world = std::make_unique<world::World>(std::move(map));
+  }
+  NavGrid grid(*true_world);
   Knowledge k(mission);
   // The true world: every prior instance where it really is (or missing),
   // extra instances added.
