@@ -170,3 +170,31 @@ TEST(Scenario, TheLogIsFlushedLineByLine) {
 
 }  // namespace
 }  // namespace vrpc::executive
+
+namespace vrpc::executive {
+namespace {
+
+// Faults (detector misses and false positives, a person standing in a
+// doorway, a can that vanishes after it was seen): each run completes, and
+// its log passes the independent trace check.
+TEST(Scenario, FaultsRecoverAndKeepTheLogValid) {
+  for (const char* name : {"hospital_noisy", "hospital_doorway", "hospital_vanish"}) {
+    SCOPED_TRACE(name);
+    ScenarioRun r = run_scenario("hospital", name);
+    EXPECT_EQ(r.outcome.kind, OutcomeKind::kCompleted) << r.outcome.reason;
+    EXPECT_EQ(r.events.back()["type"], "outcome");
+    verify::TraceCheck c = verify::check_trace_file(r.log_path, testing::bundle_of("hospital"));
+    ASSERT_TRUE(c.verdict) << render_to_string(c.diags);
+    EXPECT_TRUE(c.verdict->ok());
+    if (std::string(name) == "hospital_vanish") {
+      // The can b was seen, then vanished: the gate finds it missing and
+      // another can is used.
+      EXPECT_GE(find(r, "world",
+                     [](const json& e) { return e["id"] == "b" && e["change"] == "missing"; }),
+                0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace vrpc::executive
