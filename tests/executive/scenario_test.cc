@@ -75,9 +75,11 @@ TEST(Scenario, HospitalGateDeclinesDoctorInBThenFindsHimInCAndGreedyTakesCanA) {
   ASSERT_GT(doctor, declined);
   EXPECT_TRUE(in_region_c(r.events[doctor]["at"])) << r.events[doctor].dump();
   // No doctor transition ever fired outside C (the gate never let one through in B).
-  for (const json& e : r.events)
-    if (e["type"] == "transition" && e["label"] == "{doctor^{B | C}}")
+  for (const json& e : r.events) {
+    if (e["type"] == "transition" && e["label"] == "{doctor^{B | C}}") {
       EXPECT_TRUE(in_region_c(e["at"])) << e.dump();
+    }
+  }
   // The second can a (unknown to the map) is found by perception ...
   int can_a = find(r, "world", [](const json& e) {
     return e["change"] == "new" && e["class"] == "can" && e["at"][0].template get<double>() > 14;
