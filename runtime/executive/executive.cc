@@ -63,7 +63,10 @@ bool is_true(const automata::CubeGuard& g) {
 
 struct Executive::Impl {
   Impl(Executive& ex)
-      : ex(ex), mission(ex.mission_), grid(mission.world()), perception(config(), priors(mission)) {}
+      : ex(ex),
+        mission(ex.mission_),
+        grid(mission.world()),
+        perception(config(), priors(mission)) {}
 
   /// Perception's parameters for the executive: a person seen away from the
   /// known one is a new person unless the known one was found missing (so a
@@ -866,8 +869,8 @@ Outcome Executive::run() {
     if (t >= opt_.time_limit) {
       std::ostringstream limit;
       limit << opt_.time_limit;
-      m.finish(OutcomeKind::kTimeout, "the time limit of " + limit.str() +
-                                          " s passed with " + std::to_string(m.out.cycles) +
+      m.finish(OutcomeKind::kTimeout, "the time limit of " + limit.str() + " s passed with " +
+                                          std::to_string(m.out.cycles) +
                                           " cycle(s) done, NBA state " + std::to_string(m.q));
       break;
     }

@@ -51,7 +51,7 @@ double oracle_length(const MissionModel& mission, const backends::Scenario& trut
     const backends::Shape& sh = si.shape;
     if (sh.kind == backends::Shape::kCylinder) {
       for (int k = 0; k < 8; ++k) {
-        double a = 2 * M_PI * k / 8, r = sh.radius / std::cos(M_PI / 8);  // circumscribed
+        double a = 2 * M_PI * k / 8, r = sh.radius;  // inscribed: the oracle is optimistic
         ob.polygon.push_back({si.position.x + r * std::cos(a), si.position.y + r * std::sin(a)});
       }
     } else {
@@ -66,7 +66,7 @@ double oracle_length(const MissionModel& mission, const backends::Scenario& trut
     std::lock_guard<std::mutex> lock(build_mutex());  // World construction is serialized
     true_world = std::make_unique<world::World>(std::move(map));
   }
-  NavGrid grid(*true_world);
+  NavGrid grid(*true_world, 0.1, 0.0);  // no safety margin: the oracle is optimistic
   Knowledge k(mission);
   // The true world: every prior instance where it really is (or missing),
   // extra instances added.
@@ -78,7 +78,7 @@ double oracle_length(const MissionModel& mission, const backends::Scenario& trut
   }
   State q = mission.initial();
   world::Point x = truth.start.position();
-  double total = 0;
+  double total = 0, reach = 0;
   int visits = cycles > 0 ? 1 + cycles : 1;
   for (int v = 0; v < visits; ++v) {
     Letter travel = 0;
@@ -87,12 +87,14 @@ double oracle_length(const MissionModel& mission, const backends::Scenario& trut
         const world::Region* r = mission.world().map().find_region(mission.props()[i].region);
         if (r && mission.world().in_region(*r, x)) travel |= Letter{1} << i;
       }
-    std::optional<Route> r =
-        route_to_acceptance(mission, grid, q, x, places_from(mission, k, grid, false), travel);
+    std::optional<Route> r = route_to_acceptance(
+        mission, grid, q, x, places_from(mission, k, grid, false), travel, reach);
     if (!r) return std::numeric_limits<double>::infinity();
     total += r->cost;
     q = r->steps.back().to;
     x = r->steps.back().target.point;
+    const KnownInstance* last = k.find(r->steps.back().target.id);
+    reach = last ? 0.85 * last->radius : 0;
     if (true_sink(mission, q)) break;
   }
   return total;

@@ -67,6 +67,11 @@ namespace {
 constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
 constexpr double kCost[8] = {1, 1, 1, 1, M_SQRT2, M_SQRT2, M_SQRT2, M_SQRT2};
+constexpr int kDi16[16] = {1, -1, 0, 0, 1, 1, -1, -1, 2, 2, -2, -2, 1, -1, 1, -1};
+constexpr int kDj16[16] = {0, 0, 1, -1, 1, -1, 1, -1, 1, -1, 1, -1, 2, 2, -2, -2};
+const double kSqrt5 = std::sqrt(5.0);
+const double kCost16[16] = {1,      1,      1,      1,      M_SQRT2, M_SQRT2, M_SQRT2, M_SQRT2,
+                            kSqrt5, kSqrt5, kSqrt5, kSqrt5, kSqrt5,  kSqrt5,  kSqrt5,  kSqrt5};
 }  // namespace
 
 bool NavGrid::line_free(Point a, Point b, const std::vector<DiscObstacle>& extra) const {
@@ -130,26 +135,68 @@ std::optional<std::vector<Point>> NavGrid::path(Point a, Point b,
 }
 
 std::vector<double> NavGrid::distance_field(Point p) const {
+  return distance_field_from_disc(p, 0);
+}
+
+/// The free cells within r of c.
+static std::vector<int> cells_in_disc(const NavGrid& g, Point c, double r) {
+  std::vector<int> out;
+  if (r <= 0) return out;
+  int rc = static_cast<int>(std::ceil(r / g.resolution()));
+  int c0 = g.cell_of(c), ci = c0 % g.width(), cj = c0 / g.width();
+  for (int j = std::max(0, cj - rc); j <= std::min(g.height() - 1, cj + rc); ++j)
+    for (int i = std::max(0, ci - rc); i <= std::min(g.width() - 1, ci + rc); ++i) {
+      int cell = j * g.width() + i;
+      if (g.free(cell) && world::distance(g.centre(cell), c) <= r) out.push_back(cell);
+    }
+  return out;
+}
+
+double NavGrid::distance_to_disc(const std::vector<double>& field, Point c, double r) const {
+  std::vector<int> cells = cells_in_disc(*this, c, r);
+  if (cells.empty()) return distance_in(field, c);
+  double best = std::numeric_limits<double>::infinity();
+  for (int cell : cells) best = std::min(best, field[cell]);
+  return best;
+}
+
+std::vector<double> NavGrid::distance_field_from_disc(Point p, double r) const {
   const double inf = std::numeric_limits<double>::infinity();
   std::vector<double> d(free_.size(), inf);
-  std::optional<int> s = nearest_free(p, 1.0);
-  if (!s) return d;
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  d[*s] = world::distance(p, centre(*s));
-  open.push({d[*s], *s});
+  std::vector<int> sources = cells_in_disc(*this, p, r);
+  for (int cell : sources) d[cell] = 0, open.push({0.0, cell});
+  if (sources.empty()) {
+    std::optional<int> s = nearest_free(p, 1.0);
+    if (!s) return d;
+    d[*s] = world::distance(p, centre(*s));
+    open.push({d[*s], *s});
+  }
   while (!open.empty()) {
     auto [dc, c] = open.top();
     open.pop();
     if (dc > d[c]) continue;
     int ci = c % w_, cj = c / w_;
-    for (int k = 0; k < 8; ++k) {
-      int i = ci + kDi[k], j = cj + kDj[k];
+    // 16 neighbours (the 8 of the grid and 8 knight moves through the two
+    // cells they cross): distances within about 3 % of Euclidean in the
+    // open, where 8 neighbours overestimate by up to 8 %.
+    for (int k = 0; k < 16; ++k) {
+      int i = ci + kDi16[k], j = cj + kDj16[k];
       if (i < 0 || j < 0 || i >= w_ || j >= h_) continue;
       int n = j * w_ + i;
       if (!free_[n]) continue;
-      if (k >= 4 && (!free_[cj * w_ + i] || !free_[j * w_ + ci])) continue;
-      double nd = dc + kCost[k] * res_;
+      if (k >= 4 && k < 8 && (!free_[cj * w_ + i] || !free_[j * w_ + ci])) continue;
+      if (k >= 8) {
+        // A knight move (di, dj) crosses cells (ci + di/2, cj + dj/2) rounded both ways.
+        int di = kDi16[k], dj = kDj16[k];
+        int a = (cj + (dj / 2)) * w_ + (ci + (di / 2));
+        int b = (cj + dj - (dj / 2)) * w_ + (ci + di - (di / 2));
+        int m1 = std::abs(di) == 2 ? (cj)*w_ + ci + di / 2 : (cj + dj / 2) * w_ + ci;
+        int m2 = std::abs(di) == 2 ? (cj + dj) * w_ + ci + di / 2 : (cj + dj / 2) * w_ + ci + di;
+        if (!free_[a] || !free_[b] || !free_[m1] || !free_[m2]) continue;
+      }
+      double nd = dc + kCost16[k] * res_;
       if (nd < d[n]) {
         d[n] = nd;
         open.push({nd, n});

@@ -48,6 +48,13 @@ class NavGrid {
   std::vector<double> distance_field(world::Point p) const;
   /// The geodesic distance from the field's source to q (nearest free cell).
   double distance_in(const std::vector<double>& field, world::Point q) const;
+  /// Geodesic distances from anywhere in the disc (c, r): every free cell
+  /// within r of c is a source at distance 0 (the nearest free cell, at its
+  /// distance, when none is); r = 0 is distance_field(c).
+  std::vector<double> distance_field_from_disc(world::Point c, double r) const;
+  /// The geodesic distance from the field's source to the nearest free cell
+  /// within r of c (distance_in(field, c) when r = 0 or no cell is free there).
+  double distance_to_disc(const std::vector<double>& field, world::Point c, double r) const;
   /// Whether the straight segment a–b stays in free cells (and out of `extra`).
   bool line_free(world::Point a, world::Point b, const std::vector<DiscObstacle>& extra = {}) const;
 

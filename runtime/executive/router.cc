@@ -101,13 +101,13 @@ bool self_loop_holds(const MissionModel& m, State q, Letter l) {
 
 std::optional<Route> route_to_acceptance(const MissionModel& mission, const NavGrid& grid, State q0,
                                          Point x, const std::vector<Place>& places,
-                                         Letter travel_label) {
+                                         Letter travel_label, double start_reach) {
   const int nq = mission.num_states();
   const int np = static_cast<int>(places.size()) + 1;  // place 0: the robot's position
   auto point_of = [&](int p) { return p == 0 ? x : places[p - 1].target.point; };
   // Geodesic distances between places (one field per source place).
   std::vector<std::vector<double>> dist(np, std::vector<double>(np));
-  auto reach_of = [&](int p) { return p == 0 ? 0.0 : places[p - 1].reach; };
+  auto reach_of = [&](int p) { return p == 0 ? start_reach : places[p - 1].reach; };
   for (int a = 0; a < np; ++a) {
     std::vector<double> field = grid.distance_field(point_of(a));
     for (int b = 0; b < np; ++b)

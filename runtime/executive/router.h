@@ -20,8 +20,8 @@ struct Place {
   StepTarget target;  ///< what going there means
   Letter label = 0;   ///< the label expected at `target.point`
   /// How far from `target.point` the label already holds for the robot
-  /// (instances: most of the interaction radius; 0 otherwise). A leg between
-  /// places costs its geodesic length less both reaches (at least 0).
+  /// (instances: most of the interaction radius; 0 otherwise). A leg costs
+  /// the geodesic distance from the start place's disc to the end place's.
   double reach = 0;
 };
 
@@ -34,11 +34,12 @@ struct Route {
 /// Finds the cheapest steps from (q, x) to the next visit of an accepting
 /// state (at least one step). `travel_label` is the label read between
 /// places (region propositions may change on the way; the router does not
-/// model that). Returns nothing when no accepting state is reachable
+/// model that). `start_reach`: the robot may be anywhere within this of x
+/// (it just reached a place's disc). Returns nothing when no accepting state is reachable
 /// through the places.
 std::optional<Route> route_to_acceptance(const MissionModel& mission, const NavGrid& grid, State q,
                                          world::Point x, const std::vector<Place>& places,
-                                         Letter travel_label);
+                                         Letter travel_label, double start_reach = 0);
 
 /// The places of the current knowledge: every non-missing instance valid
 /// for some object proposition, a point of each region proposition, and
