@@ -48,7 +48,8 @@ bool Knowledge::valid_for(int prop, const KnownInstance& inst) const {
   return !p.binding || mission_.world().region_formula_holds(p.binding, inst.position);
 }
 
-Letter Knowledge::observed_label(world::Point x, double t) const {
+Letter Knowledge::label_with(world::Point x,
+                             const std::function<bool(const KnownInstance&)>& counts) const {
   Letter l = 0;
   const auto& props = mission_.props();
   for (std::size_t i = 0; i < props.size(); ++i) {
@@ -59,7 +60,7 @@ Letter Knowledge::observed_label(world::Point x, double t) const {
       holds = r && mission_.world().in_region(*r, x);
     } else {
       for (const KnownInstance& k : instances_)
-        if (observed(k, t) && world::distance(k.position, x) <= k.radius &&
+        if (counts(k) && world::distance(k.position, x) <= k.radius &&
             valid_for(static_cast<int>(i), k)) {
           holds = true;
           break;
@@ -70,26 +71,12 @@ Letter Knowledge::observed_label(world::Point x, double t) const {
   return l;
 }
 
+Letter Knowledge::observed_label(world::Point x, double t) const {
+  return label_with(x, [&](const KnownInstance& k) { return observed(k, t); });
+}
+
 Letter Knowledge::expected_label(world::Point x) const {
-  Letter l = 0;
-  const auto& props = mission_.props();
-  for (std::size_t i = 0; i < props.size(); ++i) {
-    const PropInfo& p = props[i];
-    bool holds = false;
-    if (p.is_region) {
-      const world::Region* r = mission_.world().map().find_region(p.region);
-      holds = r && mission_.world().in_region(*r, x);
-    } else {
-      for (const KnownInstance& k : instances_)
-        if (!k.missing && world::distance(k.position, x) <= k.radius &&
-            valid_for(static_cast<int>(i), k)) {
-          holds = true;
-          break;
-        }
-    }
-    if (holds) l |= Letter{1} << i;
-  }
-  return l;
+  return label_with(x, [](const KnownInstance& k) { return !k.missing; });
 }
 
 bool Knowledge::searched(const std::string& region) const {

@@ -4,6 +4,7 @@
 // is computed from it (the gate: only what is seen now counts).
 #pragma once
 
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -74,6 +75,10 @@ class Knowledge {
   double observe_window = 0.6;
 
  private:
+  /// The label at x where an object proposition counts the instances
+  /// `counts` accepts.
+  Letter label_with(world::Point x, const std::function<bool(const KnownInstance&)>& counts) const;
+
   const MissionModel& mission_;
   std::vector<KnownInstance> instances_;
   std::vector<std::string> searched_;
