@@ -80,6 +80,14 @@ ScenarioParse Loader::run_unguarded() {
     out.diags = std::move(diags_);
     return out;
   }
+  // Another vrpc file (a map, say) is one error, not a list of unknown keys.
+  if (root.IsMap() && root["format"] && root["format"].IsScalar() &&
+      root["format"].Scalar() != kScenarioFormatName) {
+    error(root["format"], "format is '" + root["format"].Scalar() +
+                              "'; a vrpc scenario says 'format: " + kScenarioFormatName + "'");
+    out.diags = std::move(diags_);
+    return out;
+  }
   std::optional<Fields> top =
       fields(root, "the scenario",
              {"format", "version", "name", "map", "seed", "time_limit", "robot", "heights",

@@ -207,6 +207,10 @@ TEST(ScenarioLoader, WrongFormatVersionAndMissingMap) {
                    "vrpc-scenario'"),
             std::string::npos)
       << e;
+  // Another format is the only error (a map given as a scenario does not
+  // list every map key as unknown).
+  EXPECT_EQ(e.find("version"), std::string::npos) << e;
+  e = errors_of("format: vrpc-scenario\nversion: 2\nmap: room.yaml\n");
   EXPECT_NE(e.find("bad.yaml:2:10: error: scenario format version 2 is not supported"),
             std::string::npos)
       << e;
