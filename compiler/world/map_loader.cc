@@ -91,21 +91,13 @@ MapParse Loader::run() {
 
 MapParse Loader::run_unguarded() {
   MapParse out;
-  YAML::Node root;
-  try {
-    root = YAML::Load(file_->text());
-  } catch (const YAML::ParserException& e) {
-    diags_.error(file_, Span{offset(e.mark), offset(e.mark)}, "invalid YAML: " + e.msg);
+  std::optional<YAML::Node> doc =
+      load_document("map", kMapFormatName, "'format', 'version', 'bounds' and 'start'");
+  if (!doc) {
     out.diags = std::move(diags_);
     return out;
   }
-  if (!root || root.IsNull()) {
-    diags_.error(file_, {},
-                 "the map file is empty; it needs at least 'format', 'version', "
-                 "'bounds' and 'start'");
-    out.diags = std::move(diags_);
-    return out;
-  }
+  YAML::Node root = *doc;
   map_.source = file_;
   std::optional<Fields> top =
       fields(root, "the map",
@@ -140,11 +132,7 @@ MapParse Loader::run_unguarded() {
 bool Loader::header(const Fields& top) {
   std::size_t before = diags_.error_count();
   const Field* f = require(top, "format", "the map");
-  if (f) {
-    std::optional<std::string> s = string(f->value, "format");
-    if (s && *s != kMapFormatName)
-      error(f->value, "format is '" + *s + "'; a vrpc map says 'format: " + kMapFormatName + "'");
-  }
+  if (f) string(f->value, "format");  // a scalar other than kMapFormatName: load_document
   const Field* v = require(top, "version", "the map");
   if (v) {
     std::optional<long> n = integer(v->value, "version");

@@ -68,6 +68,31 @@ Span YamlReader::span(const YAML::Node& n) const {
   return {b, std::max(e, b + 1)};
 }
 
+std::optional<YAML::Node> YamlReader::load_document(const std::string& kind,
+                                                    const std::string& format_name,
+                                                    const std::string& needs) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(file_->text());
+  } catch (const YAML::ParserException& e) {
+    diags_.error(file_, Span{offset(e.mark), offset(e.mark)}, "invalid YAML: " + e.msg);
+    return std::nullopt;
+  }
+  if (!root || root.IsNull()) {
+    diags_.error(file_, {}, "the " + kind + " file is empty; it needs at least " + needs);
+    return std::nullopt;
+  }
+  if (root.IsMap()) {
+    YAML::Node f = root["format"];
+    if (f && f.IsScalar() && f.Scalar() != format_name) {
+      error(f, "format is '" + f.Scalar() + "'; a vrpc " + kind + " says 'format: " + format_name +
+                   "'");
+      return std::nullopt;
+    }
+  }
+  return root;
+}
+
 Diagnostic& YamlReader::error(const YAML::Node& n, std::string msg) {
   return diags_.error(file_, span(n), std::move(msg));
 }

@@ -59,6 +59,14 @@ class YamlReader {
   /// Attaches a note located at `where` to d.
   void note(Diagnostic& d, const Span& where, std::string msg);
 
+  /// Parses the file as one YAML document of a vrpc `kind` ("map",
+  /// "scenario") whose `format:` must be `format_name`. Invalid YAML, an
+  /// empty file (the message says it `needs` ...) and another format are
+  /// errors and give nullopt; another format is the only error then (a map
+  /// given as a scenario is one message, not a list of unknown keys). A
+  /// missing or non-scalar `format` is left to the caller's header checks.
+  std::optional<YAML::Node> load_document(const std::string& kind, const std::string& format_name,
+                                          const std::string& needs);
   /// The entries of mapping n; unknown keys (not in `allowed`) are errors
   /// with "did you mean" or the list of keys, duplicate keys are errors.
   std::optional<Fields> fields(const YAML::Node& n, const std::string& what,

@@ -66,28 +66,13 @@ ScenarioParse Loader::run() {
 
 ScenarioParse Loader::run_unguarded() {
   ScenarioParse out;
-  YAML::Node root;
-  try {
-    root = YAML::Load(file_->text());
-  } catch (const YAML::ParserException& e) {
-    diags_.error(file_, Span{offset(e.mark), offset(e.mark)}, "invalid YAML: " + e.msg);
+  std::optional<YAML::Node> doc =
+      load_document("scenario", kScenarioFormatName, "'format', 'version' and 'map'");
+  if (!doc) {
     out.diags = std::move(diags_);
     return out;
   }
-  if (!root || root.IsNull()) {
-    diags_.error(file_, {},
-                 "the scenario file is empty; it needs at least 'format', 'version' and 'map'");
-    out.diags = std::move(diags_);
-    return out;
-  }
-  // Another vrpc file (a map, say) is one error, not a list of unknown keys.
-  if (root.IsMap() && root["format"] && root["format"].IsScalar() &&
-      root["format"].Scalar() != kScenarioFormatName) {
-    error(root["format"], "format is '" + root["format"].Scalar() +
-                              "'; a vrpc scenario says 'format: " + kScenarioFormatName + "'");
-    out.diags = std::move(diags_);
-    return out;
-  }
+  YAML::Node root = *doc;
   std::optional<Fields> top =
       fields(root, "the scenario",
              {"format", "version", "name", "map", "seed", "time_limit", "robot", "heights",
@@ -120,10 +105,7 @@ ScenarioParse Loader::run_unguarded() {
 bool Loader::header(const Fields& top) {
   std::size_t before = diags_.error_count();
   if (const Field* f = require(top, "format", "the scenario")) {
-    std::optional<std::string> s = string(f->value, "format");
-    if (s && *s != kScenarioFormatName)
-      error(f->value,
-            "format is '" + *s + "'; a vrpc scenario says 'format: " + kScenarioFormatName + "'");
+    string(f->value, "format");  // a scalar other than kScenarioFormatName: load_document
   }
   if (const Field* v = require(top, "version", "the scenario")) {
     std::optional<long> n = integer(v->value, "version");
