@@ -12,13 +12,6 @@ namespace {
 
 using json = nlohmann::json;
 
-/// A guard that is the constant true.
-bool is_true(const automata::CubeGuard& g) {
-  for (const automata::Cube& c : g.cubes)
-    if (c.pos == 0 && c.neg == 0) return true;
-  return false;
-}
-
 }  // namespace
 
 TraceCheck check_trace_file(const std::string& trace_path, const std::string& bundle_path) {
@@ -159,7 +152,7 @@ TraceCheck check_trace_file(const std::string& trace_path, const std::string& bu
   v.final_state = run_state;
   v.reachable = states;
   for (int q : states)
-    if (nba.accepting[q] && guard[q][q] && is_true(*guard[q][q])) v.good_prefix = true;
+    if (nba.accepting[q] && guard[q][q] && guard[q][q]->is_true()) v.good_prefix = true;
   if (v.outcome == "completed" && !v.good_prefix && v.accepting_visits == 0)
     v.violations.push_back(
         "the log says 'completed' but the executed run never visited an "

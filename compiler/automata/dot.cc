@@ -4,23 +4,18 @@
 
 namespace vrpc::automata {
 
-namespace {
-
-/// A DOT double-quoted string (quotes, backslashes and newlines escaped).
-std::string dot_quote(std::string_view s) {
+std::string dot_quote(std::string_view s, std::string_view newline) {
   std::string out = "\"";
   for (char c : s) {
     if (c == '"' || c == '\\')
       out += '\\', out += c;
     else if (c == '\n')
-      out += "\\n";
+      out += newline;
     else
       out += c;
   }
   return out + "\"";
 }
-
-}  // namespace
 
 std::string to_dot(const Nba& nba, std::string_view name) {
   std::string out = "digraph \"nba\" {\n  rankdir=LR;\n";

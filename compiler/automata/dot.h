@@ -16,4 +16,8 @@ namespace vrpc::automata {
 /// escaped for DOT's double-quoted strings.
 std::string to_dot(const Nba& nba, std::string_view name = "");
 
+/// `s` as a DOT double-quoted string: quotes and backslashes escaped, each
+/// newline written as `newline` (`\n` centred, `\l` left-justified).
+std::string dot_quote(std::string_view s, std::string_view newline = "\\n");
+
 }  // namespace vrpc::automata

@@ -30,6 +30,12 @@ struct CubeGuard {
       if (c.holds(l)) return true;
     return false;
   }
+  /// True if the guard is the constant true (it has an empty cube).
+  bool is_true() const {
+    for (const Cube& c : cubes)
+      if (c.pos == 0 && c.neg == 0) return true;
+    return false;
+  }
 };
 
 /// The cubes of `guard` over `aps` (at most 64; a BDD variable of a

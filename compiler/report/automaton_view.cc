@@ -1,6 +1,7 @@
 #include "compiler/report/automaton_view.h"
 
 #include "compiler/automata/bdd_dict.h"
+#include "compiler/automata/dot.h"
 #include "compiler/report/graphviz.h"
 #include "compiler/report/html.h"
 
@@ -8,17 +9,9 @@ namespace vrpc::report {
 
 namespace {
 
+/// Labels and tooltips: lines left-justified.
 std::string dot_quote(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\')
-      out += '\\', out += c;
-    else if (c == '\n')
-      out += "\\l";  // left-justified line break
-    else
-      out += c;
-  }
-  return out + "\"";
+  return automata::dot_quote(s, "\\l");
 }
 
 }  // namespace

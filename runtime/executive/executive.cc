@@ -52,13 +52,6 @@ double wrap_angle(double a) {
   return a;
 }
 
-/// Whether a guard is the constant true (one empty cube).
-bool is_true(const automata::CubeGuard& g) {
-  for (const automata::Cube& c : g.cubes)
-    if (c.pos == 0 && c.neg == 0) return true;
-  return false;
-}
-
 }  // namespace
 
 struct Executive::Impl {
@@ -241,17 +234,7 @@ struct Executive::Impl {
   }
 
   /// Labels between places: the regions at the robot, no objects.
-  Letter travel_label() const {
-    Letter l = 0;
-    for (std::size_t i = 0; i < mission.props().size(); ++i)
-      if (!mission.props()[i].is_region)
-        continue;
-      else {
-        const world::Region* r = mission.world().map().find_region(mission.props()[i].region);
-        if (r && mission.world().in_region(*r, pos())) l |= Letter{1} << i;
-      }
-    return l;
-  }
+  Letter travel_label() const { return ex.knowledge_.region_label(pos()); }
 
   std::vector<Place> current_places() const {
     std::vector<Place> places = places_from(mission, ex.knowledge_, grid, true);
@@ -421,9 +404,7 @@ struct Executive::Impl {
 
   /// An accepting state whose self-loop is true: every continuation satisfies the task.
   bool sink_reached() {
-    if (!mission.accepting(q)) return false;
-    const automata::CubeGuard* g = mission.guard(q, q);
-    if (!g || !is_true(*g)) return false;
+    if (!mission.accepting_sink(q)) return false;
     finish(OutcomeKind::kCompleted, "accepting NBA state " + std::to_string(q) +
                                         " with a true self-loop reached: the task is satisfied");
     return true;
@@ -772,11 +753,8 @@ struct Executive::Impl {
   /// Perception: observations and world-model changes into the knowledge.
   void handle_frame(const perception::Frame& frame);
 
-  static bool is_person(const std::string& cls) {
-    for (const char* c : {"person", "human", "nurse", "doctor", "patient"})
-      if (cls == c) return true;
-    return false;
-  }
+  /// Whether a class is one of perception's person classes.
+  bool is_person(const std::string& cls) const { return perception.is_person(cls); }
 };
 
 void Executive::Impl::handle_frame(const perception::Frame& frame) {
@@ -803,20 +781,18 @@ void Executive::Impl::handle_frame(const perception::Frame& frame) {
       known->missing = false;  // seen again after the gate gave it up
     }
     if (inst.last_seen >= 0) known->last_seen = inst.last_seen;
-    known->moving = false;
-    for (const perception::Observation& o : r.observations)
-      if (o.track_id == inst.track_id && inst.track_id != 0) known->moving = o.moving;
+    known->moving = false;  // until an observation of this frame says otherwise
   }
   json objects = json::array();
   for (const perception::Observation& o : r.observations) {
     Point at{o.position.x(), o.position.y()};
     if (!o.instance_id.empty())
-      if (KnownInstance* seen = k.find(o.instance_id)) seen->seen_at = at;
-    std::string id;
-    for (const perception::Instance& inst : perception.world().instances())
-      if (inst.track_id == o.track_id) id = inst.info.id;
+      if (KnownInstance* seen = k.find(o.instance_id)) {
+        seen->seen_at = at;
+        seen->moving = o.moving;
+      }
     objects.push_back({{"class", o.object_class},
-                       {"id", id},
+                       {"id", o.instance_id},
                        {"track", o.track_id},
                        {"at", xy(at)},
                        {"moving", o.moving},

@@ -64,6 +64,11 @@ class Knowledge {
   /// believed to be (the router's and the oracle's expectation).
   Letter expected_label(world::Point x) const;
 
+  /// The region propositions at x only (the label between places).
+  Letter region_label(world::Point x) const {
+    return label_with(x, [](const KnownInstance&) { return false; });
+  }
+
   /// Region search bookkeeping (exploration).
   bool searched(const std::string& region) const;
   void mark_searched(const std::string& region);

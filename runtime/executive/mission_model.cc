@@ -13,6 +13,11 @@ const automata::CubeGuard* MissionModel::guard(State q, State r) const {
   return nullptr;
 }
 
+bool MissionModel::accepting_sink(State q) const {
+  const automata::CubeGuard* g = guard(q, q);
+  return accepting(q) && g && g->is_true();
+}
+
 bool MissionModel::takes(State q, State r, Letter l) const {
   const automata::CubeGuard* g = guard(q, r);
   return g && g->holds(l);

@@ -57,6 +57,9 @@ class MissionModel {
   const std::vector<Edge>& out(State q) const { return out_[q]; }
   /// The guard of q → r, or null when there is no such edge.
   const automata::CubeGuard* guard(State q, State r) const;
+  /// Whether q is accepting with a true self-loop: once there, every
+  /// continuation satisfies the task.
+  bool accepting_sink(State q) const;
   /// Whether letter l takes q to r.
   bool takes(State q, State r, Letter l) const;
   /// The letter's propositions as `{a, b}`.

@@ -21,15 +21,6 @@ std::mutex& build_mutex() {
   return mu;
 }
 
-bool true_sink(const MissionModel& m, State q) {
-  if (!m.accepting(q)) return false;
-  const automata::CubeGuard* g = m.guard(q, q);
-  if (!g) return false;
-  for (const automata::Cube& c : g->cubes)
-    if (c.pos == 0 && c.neg == 0) return true;
-  return false;
-}
-
 }  // namespace
 
 std::uint64_t run_seed(std::uint64_t seed, int index) {
@@ -81,12 +72,7 @@ double oracle_length(const MissionModel& mission, const backends::Scenario& trut
   double total = 0, reach = 0;
   int visits = cycles > 0 ? 1 + cycles : 1;
   for (int v = 0; v < visits; ++v) {
-    Letter travel = 0;
-    for (std::size_t i = 0; i < mission.props().size(); ++i)
-      if (mission.props()[i].is_region) {
-        const world::Region* r = mission.world().map().find_region(mission.props()[i].region);
-        if (r && mission.world().in_region(*r, x)) travel |= Letter{1} << i;
-      }
+    Letter travel = k.region_label(x);
     std::optional<Route> r = route_to_acceptance(
         mission, grid, q, x, places_from(mission, k, grid, false), travel, reach);
     if (!r) return std::numeric_limits<double>::infinity();
@@ -95,7 +81,7 @@ double oracle_length(const MissionModel& mission, const backends::Scenario& trut
     x = r->steps.back().target.point;
     const KnownInstance* last = k.find(r->steps.back().target.id);
     reach = last ? 0.85 * last->radius : 0;
-    if (true_sink(mission, q)) break;
+    if (mission.accepting_sink(q)) break;
   }
   return total;
 }
