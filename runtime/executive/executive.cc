@@ -103,7 +103,6 @@ struct Executive::Impl {
   // Target bookkeeping for plan.front().
   double arrived_at = -1;  // time of arrival at the target, -1 when not there
   double spin_start = -1;  // exploration: time the look-around began
-  double spin_yaw0 = 0;
   /// Instances refused for the current step, with where they were refused
   /// (one that moves away from there is eligible again).
   std::vector<std::pair<std::string, Point>> rejected;
@@ -115,10 +114,10 @@ struct Executive::Impl {
   double best_goal_dist = kInf;
   double last_progress = 0;
   double no_path_since = -1;
-  std::vector<DiscObstacle> people;
-  double blocked_since = -1;  // the backend has reported kBlocked since then
-  double recover_until = -1;  // backing off until then
-  int contacts_here = 0;      // contacts in a row near the same place
+  std::vector<DiscObstacle> obstacles;  // discs the robot's centre keeps out of (update_obstacles)
+  double blocked_since = -1;            // the backend has reported kBlocked since then
+  double recover_until = -1;            // backing off until then
+  int contacts_here = 0;                // contacts in a row near the same place
   Point last_contact{kInf, kInf};
 
   // Gait selection (control::GaitSelector: the paper's rule with hysteresis).
@@ -540,7 +539,7 @@ struct Executive::Impl {
   /// nearest to the target point within 1.5 m, clear of the obstacles.
   Point goal_for(const StepTarget& t) const {
     double reach = t.kind == StepTarget::Kind::kInstance ? stop_distance(t) : 1.5;
-    if (std::optional<int> c = grid.nearest_free(t.point, reach, people)) return grid.centre(*c);
+    if (std::optional<int> c = grid.nearest_free(t.point, reach, obstacles)) return grid.centre(*c);
     return t.point;
   }
 
@@ -577,7 +576,6 @@ struct Executive::Impl {
     if (t.kind == StepTarget::Kind::kExplore) {
       if (spin_start < 0) {
         spin_start = now();
-        spin_yaw0 = ex.backend_.pose().yaw;
         emit("explore", {{"region", t.region}, {"at", xy(pos())}});
       }
       if (now() - spin_start > 2 * M_PI / (0.8 * ex.opt_.max_yaw_rate) + 0.5) {
@@ -620,7 +618,7 @@ struct Executive::Impl {
   /// Obstacles for the local planner: the objects seen in the last seconds
   /// (people where they are now) and the map's fixed objects not found missing.
   void update_obstacles() {
-    people.clear();
+    obstacles.clear();
     double inflate = mission.world().footprint_radius() + 0.25;
     for (const KnownInstance& k : ex.knowledge_.instances()) {
       if (k.missing) continue;
@@ -629,12 +627,12 @@ struct Executive::Impl {
       double keep = !is_person(k.object_class) ? 30.0 : k.moving ? 1.5 : 10.0;
       bool recent = k.last_seen >= now() - keep;
       bool fixed_prior = k.prior && !is_person(k.object_class);
-      if (recent || fixed_prior) people.push_back({k.position, inflate});
+      if (recent || fixed_prior) obstacles.push_back({k.position, inflate});
       // Where it was seen, when that differs (a fixed object off its map
       // position): a point of its visible surface, so the footprint and a
       // margin keep the robot off it.
       if (!std::isnan(k.seen_at.x) && world::distance(k.seen_at, k.position) > 0.05)
-        people.push_back({k.seen_at, mission.world().footprint_radius() + 0.1});
+        obstacles.push_back({k.seen_at, mission.world().footprint_radius() + 0.1});
     }
   }
 
@@ -649,12 +647,12 @@ struct Executive::Impl {
       world::Pose2 pose = ex.backend_.pose();
       Point x = pose.position(), away{-std::cos(pose.yaw), -std::sin(pose.yaw)};
       double best = 1.2;
-      for (const DiscObstacle& d : people) {
+      for (const DiscObstacle& d : obstacles) {
         double dd = world::distance(x, d.centre);
         if (dd < best && dd > 1e-6) best = dd, away = (1.0 / dd) * (x - d.centre);
       }
       if (best >= 1.2)
-        if (std::optional<int> c = grid.nearest_free(x, 1.0, people)) {
+        if (std::optional<int> c = grid.nearest_free(x, 1.0, obstacles)) {
           Point f = grid.centre(*c) - x;
           if (world::norm(f) > 1e-6) away = (1.0 / world::norm(f)) * f;
         }
@@ -692,7 +690,7 @@ struct Executive::Impl {
     bool goal_moved = world::distance(path_goal, t.point) > 0.3;
     if (path.empty() || goal_moved || now() - last_plan > 1.0) {
       last_plan = now();
-      auto p = grid.path(x, goal, people);
+      auto p = grid.path(x, goal, obstacles);
       if (!p) p = grid.path(x, goal);  // people may move away
       if (p) {
         path = *p;

@@ -90,15 +90,6 @@ std::vector<Place> places_from(const MissionModel& mission, const Knowledge& kno
   return places;
 }
 
-namespace {
-
-/// The first edge of q whose guard holds on l and that is a self-loop.
-bool self_loop_holds(const MissionModel& m, State q, Letter l) {
-  return m.takes(q, q, l);
-}
-
-}  // namespace
-
 std::optional<Route> route_to_acceptance(const MissionModel& mission, const NavGrid& grid, State q0,
                                          Point x, const std::vector<Place>& places,
                                          Letter travel_label, double start_reach) {
@@ -148,7 +139,7 @@ std::optional<Route> route_to_acceptance(const MissionModel& mission, const NavG
       // Departure: the travel label fires q → e.dst as the robot leaves.
       if (e.guard.holds(travel_label)) relax(id(e.dst, p, 1), c + 1e-6);
     }
-    if (!self_loop_holds(mission, q, travel_label)) continue;  // cannot travel in q
+    if (!mission.takes(q, q, travel_label)) continue;  // cannot travel in q
     for (int p2 = 1; p2 < np; ++p2) {
       if (p2 == p || dist[p][p2] == inf) continue;
       for (const Edge& e : mission.out(q))
