@@ -155,7 +155,7 @@ TEST(Scenario, BusyCorridorCompletesAroundWalkingPeople) {
   EXPECT_TRUE(moving);
 }
 
-TEST(Scenario, TheLogIsFlushedLineByLine) {
+TEST(Scenario, TheLogIsOneCompleteEventPerLine) {
   ScenarioRun r = run_scenario("lab", "lab_paper");
   std::ifstream in(r.log_path);
   std::string line;
