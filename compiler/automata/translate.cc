@@ -101,10 +101,111 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
 /// grows fast with the number of classes).
 constexpr std::size_t kReverseMax = 100;
 
+/// Whether a word of the deterministic weak automaton `w` is shown not to be
+/// accepted by `b`: the words u·σ^ω where u leads `w` to one of its first 16
+/// states (one letter of each guard on a breadth-first path) and σ is any
+/// letter, for automata over at most 5 propositions with `b` of at most 32
+/// states. A cheap refutation of L(w) ⊆ L(b) before the exact check, which
+/// needs the automaton of the negation; false says nothing.
+bool refutes_inclusion(const Nba& w, const Nba& b) {
+  const std::size_t k = b.aps.size();
+  const std::size_t nb = b.num_states(), nw = w.num_states();
+  if (k > 5 || nb > 32 || w.aps != b.aps) return false;
+  std::vector<int> vars;
+  for (ltl::Formula ap : b.aps) vars.push_back(bdd_var(ap));
+  const bdd varset = bdd_makeset(vars.data(), static_cast<int>(vars.size()));
+  auto letter = [&](unsigned bits) {
+    bdd l = bddtrue;
+    for (std::size_t i = 0; i < k; ++i)
+      l &= (bits >> i & 1) ? bdd_ithvar(vars[i]) : bdd_nithvar(vars[i]);
+    return l;
+  };
+  // good[σ][s]: b accepts σ^ω from s (a σ-path to an accepting state on a σ-cycle).
+  const unsigned num_letters = 1u << k;
+  std::vector<bdd> letters(num_letters);
+  std::vector<std::vector<bool>> good(num_letters, std::vector<bool>(nb, false));
+  std::vector<std::vector<StateId>> succ(nb);
+  for (unsigned sg = 0; sg < num_letters; ++sg) {
+    letters[sg] = letter(sg);
+    for (StateId s = 0; s < nb; ++s) {
+      succ[s].clear();
+      for (const NbaEdge& e : b.out[s])
+        if ((e.guard & letters[sg]) != bddfalse) succ[s].push_back(e.dst);
+    }
+    auto reach = [&](StateId from) {
+      std::vector<bool> seen(nb, false);
+      std::vector<StateId> stack(succ[from].begin(), succ[from].end());
+      while (!stack.empty()) {
+        StateId x = stack.back();
+        stack.pop_back();
+        if (seen[x]) continue;
+        seen[x] = true;
+        for (StateId y : succ[x]) stack.push_back(y);
+      }
+      return seen;
+    };
+    std::vector<bool> looping(nb, false);
+    for (StateId s = 0; s < nb; ++s)
+      if (b.accepting[s]) looping[s] = reach(s)[s];
+    for (StateId s = 0; s < nb; ++s) {
+      if (looping[s]) {
+        good[sg][s] = true;
+        continue;
+      }
+      std::vector<bool> r = reach(s);
+      for (StateId a = 0; a < nb && !good[sg][s]; ++a) good[sg][s] = r[a] && looping[a];
+    }
+  }
+  // Breadth-first over w; R[q] = states of b after the path to q.
+  std::vector<StateId> order{w.initial};
+  std::vector<bool> seen(nw, false);
+  std::vector<std::vector<bool>> reached(nw);
+  seen[w.initial] = true;
+  reached[w.initial].assign(nb, false);
+  reached[w.initial][b.initial] = true;
+  for (std::size_t i = 0; i < order.size() && i < 16; ++i) {
+    const StateId q = order[i];
+    for (unsigned sg = 0; sg < num_letters; ++sg) {
+      // Run w on σ^ω from q (deterministic: at most one edge per letter).
+      std::vector<int> visit(nw, -1);
+      StateId x = q;
+      bool dead = false;
+      for (int step = 0; visit[x] < 0; ++step) {
+        visit[x] = step;
+        const NbaEdge* next = nullptr;
+        for (const NbaEdge& e : w.out[x])
+          if ((e.guard & letters[sg]) != bddfalse) next = &e;
+        if (!next) {
+          dead = true;
+          break;
+        }
+        x = next->dst;
+      }
+      if (dead || !w.accepting[x]) continue;  // w is weak: the loop's states agree
+      bool accepted = false;
+      for (StateId s = 0; s < nb && !accepted; ++s) accepted = reached[q][s] && good[sg][s];
+      if (!accepted) return true;
+    }
+    for (const NbaEdge& e : w.out[q]) {
+      if (seen[e.dst]) continue;
+      seen[e.dst] = true;
+      const bdd l = bdd_satoneset(e.guard, varset, bddfalse);
+      std::vector<bool> r(nb, false);
+      for (StateId s = 0; s < nb; ++s)
+        if (reached[q][s])
+          for (const NbaEdge& f : b.out[s])
+            if ((f.guard & l) != bddfalse) r[f.dst] = true;
+      reached[e.dst] = std::move(r);
+      order.push_back(e.dst);
+    }
+  }
+  return false;
+}
+
 /// Replaces `b` by the minimal WDBA of its language when that is smaller and
 /// exact: always for syntactic obligations, otherwise when the two language
 /// inclusions hold (checked against the automaton of !f, as Spot's
-/// `minimize_obligation` does).
+/// `minimize_obligation` does, after a cheap search for a counterexample).
 void try_minimize_obligation(ltl::Formula f, ltl::Formula g, Nba& b, const TranslateOptions& opts) {
   auto w = minimize_wdba(b, 4 * b.num_states() + 16);
   if (!w) return;
@@ -113,6 +214,7 @@ void try_minimize_obligation(ltl::Formula f, ltl::Formula g, Nba& b, const Trans
       (wr.num_states() == b.num_states() && wr.num_edges() >= b.num_edges()))
     return;
   if (!f.is_syntactic_obligation() && !g.is_syntactic_obligation()) {
+    if (refutes_inclusion(*w, b)) return;
     Nba neg = translate_impl(ltl::Formula::Not(f), opts, false, false);
     if (!intersection_empty(*w, neg) || !intersection_empty(b, complement_weak_dba(*w))) return;
   }
