@@ -24,3 +24,9 @@ target_link_libraries(bench_perception PRIVATE vrpc_perception)
 add_executable(bench_locomotion bench_locomotion.cc)
 target_link_libraries(bench_locomotion PRIVATE vrpc_backends vrpc_control vrpc_world)
 target_compile_definitions(bench_locomotion PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bench_detector: the darknet YOLO detector on a darknet image list: per-class
+# AP, mAP@IoU and latency per frame (see bench/bench_detector.cc).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn)
+add_executable(bench_detector bench_detector.cc)
+target_link_libraries(bench_detector PRIVATE vrpc_perception opencv_core opencv_imgproc opencv_imgcodecs)
