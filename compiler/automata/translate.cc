@@ -101,6 +101,15 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
 /// grows fast with the number of classes).
 constexpr std::size_t kReverseMax = 100;
 
+/// Whether no state of `a` has two edges sharing a letter.
+bool is_deterministic(const Nba& a) {
+  for (const auto& edges : a.out)
+    for (std::size_t i = 0; i < edges.size(); ++i)
+      for (std::size_t j = i + 1; j < edges.size(); ++j)
+        if ((edges[i].guard & edges[j].guard) != bddfalse) return false;
+  return true;
+}
+
 /// Whether a word of the deterministic weak automaton `w` is shown not to be
 /// accepted by `b`: the words u·σ^ω where u leads `w` to one of its first 16
 /// states (one letter of each guard on a breadth-first path) and σ is any
@@ -207,6 +216,10 @@ bool refutes_inclusion(const Nba& w, const Nba& b) {
 /// inclusions hold (checked against the automaton of !f, as Spot's
 /// `minimize_obligation` does, after a cheap search for a counterexample).
 void try_minimize_obligation(ltl::Formula f, ltl::Formula g, Nba& b, const TranslateOptions& opts) {
+  // A small deterministic automaton is left as it is: the simulations have
+  // already merged what Moore minimization would (on the bench suites the
+  // WDBA of a deterministic automaton was smaller once, at 66 states).
+  if (b.num_states() <= 48 && is_deterministic(b)) return;
   auto w = minimize_wdba(b, 4 * b.num_states() + 16);
   if (!w) return;
   Nba wr = reduce_ba(*w);
@@ -261,6 +274,16 @@ ltl::Formula drop_trivial_children(ltl::Formula g, const TranslateOptions& opts)
 Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions& opts,
                          bool try_wdba, bool reverse);
 
+/// Whether `f` has a subformula both eventual and universal (like `G F a`):
+/// the two directions of the suspension rewrites only differ on such
+/// formulas.
+bool has_suspendable(ltl::Formula f) {
+  if (f.is_eventual() && f.is_universal()) return true;
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (has_suspendable(f[i])) return true;
+  return false;
+}
+
 Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
                    bool check_children) {
   ensure_bdd_init();
@@ -268,7 +291,8 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
   ltl::Formula g = ltl::simplify(f);
   if (opts.reduce && check_children) g = drop_trivial_children(g, opts);
   Nba b = translate_simplified(f, g, opts, try_wdba, check_children);
-  if (opts.reduce && check_children && b.num_states() > 2 && b.num_states() <= 32) {
+  if (opts.reduce && check_children && b.num_states() > 2 && b.num_states() <= 32 &&
+      (has_suspendable(g) || has_suspendable(f))) {
     // The other direction of the suspension rewrites sometimes wins (on
     // the bench suites, not on automata above 32 states since reverse
     // simulation, where it costs most).
