@@ -24,7 +24,8 @@ namespace vrpc::perception {
 /// Parameters of a YoloDetector.
 struct YoloDetectorConfig {
   /// A box is kept for a class when objectness × class probability exceeds
-  /// this (darknet `detector test` uses 0.25 for drawing, 0.005 for mAP).
+  /// this (darknet 2018: 0.5 in `detector test`, 0.005 in `detector valid`;
+  /// any value works: the cfg's own [yolo] thresh is overridden).
   double confidence_threshold = 0.25;
   /// Per-class non-maximum suppression: of two boxes of one class with IoU
   /// above this, the lower-scored one is dropped (darknet: 0.45).

@@ -233,6 +233,35 @@ TEST(YoloDetectorLoad, MissingFilesAreNamed) {
   EXPECT_THROW(yolo_model_files((d / "not_a_dir").string()), std::runtime_error);
 }
 
+TEST(YoloDetectorLoad, ModelDirectoryWithOtherFileNames) {
+  // No vrpc-yolo.cfg, but one .cfg, one .weights and one .names: those.
+  const fs::path d = model_dir("other_names");
+  fs::rename(d / "vrpc-yolo.cfg", d / "net.cfg");
+  fs::rename(d / "vrpc-yolo.weights", d / "net_final.weights");
+  fs::rename(d / "vrpc-yolo.names", d / "obj.names");
+  const YoloModelFiles f = yolo_model_files(d.string());
+  EXPECT_EQ(f.cfg, (d / "net.cfg").string());
+  EXPECT_EQ(f.weights, (d / "net_final.weights").string());
+  EXPECT_EQ(f.names, (d / "obj.names").string());
+  EXPECT_EQ(YoloDetector(d.string()).class_names().size(), 8u);
+}
+
+TEST(YoloDetectorLoad, YoloLayersDisagreeingOnClasses) {
+  const fs::path d = scratch("disagree");
+  std::ofstream(d / "m.cfg")
+      << "[net]\nwidth=64\nheight=64\nchannels=3\n"
+         "[convolutional]\nfilters=18\nsize=1\n[yolo]\nmask=0\nanchors=8,8\nclasses=13\n"
+         "[route]\nlayers=-2\n"
+         "[convolutional]\nfilters=19\nsize=1\n[yolo]\nmask=0\nanchors=8,8\nclasses=14\n";
+  std::ofstream(d / "m.names") << "a\n";
+  std::ofstream(d / "m.weights") << "";
+  const std::string msg =
+      load_error({(d / "m.cfg").string(), (d / "m.weights").string(), (d / "m.names").string()});
+  EXPECT_NE(msg.find("m.cfg: the [yolo] layers disagree on classes= (13 and 14)"),
+            std::string::npos)
+      << msg;
+}
+
 TEST(YoloDetectorLoad, ClassCountMismatchAndEmptyNameLine) {
   const fs::path d = model_dir("names");
   std::ofstream(d / "vrpc-yolo.names") << "nurse\ndoctor\npatient\nhuman\nperson\ncan\nwater\n";
