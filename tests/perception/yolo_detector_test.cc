@@ -151,11 +151,22 @@ TEST(DecodeYolo, RejectsRaggedOutputs) {
 
 // ---------------------------------------------------------------- loading
 
+/// Removes the scratch directories when the test program ends.
+struct ScratchDirs {
+  std::vector<fs::path> dirs;
+  ~ScratchDirs() {
+    std::error_code ec;
+    for (const fs::path& d : dirs) fs::remove_all(d, ec);
+  }
+};
+ScratchDirs scratch_dirs;
+
 fs::path scratch(const std::string& name) {
   const fs::path d =
       fs::temp_directory_path() / ("vrpc_yolo_detector_" + std::to_string(getpid()) + "_" + name);
   fs::remove_all(d);
   fs::create_directories(d);
+  scratch_dirs.dirs.push_back(d);
   return d;
 }
 
