@@ -1,7 +1,11 @@
 #include "compiler/automata/simulation.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <optional>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "compiler/automata/bdd_dict.h"
 
@@ -20,8 +24,113 @@ struct Simulation {
   std::size_t num_classes = 1;
 };
 
+/// Letter sets of up to 2^8 letters, one bit per valuation of the support
+/// variables.
+using LetterSet = std::array<std::uint64_t, 4>;
+
+/// The same greatest simulation as compute_simulation, computed on explicit
+/// letter sets when the guards depend on at most 8 variables and the
+/// automaton is small (no BDD is built: the relation is refined state by
+/// state, each round costing the square of the number of edges); nullopt
+/// otherwise.
+std::optional<Simulation> explicit_simulation(const std::vector<std::vector<TgbaEdge>>& succ,
+                                              unsigned k, const std::vector<unsigned>& label) {
+  const std::size_t n = succ.size();
+  // Each round tests every pair of states against every pair of their edges.
+  std::size_t num_edges = 0;
+  for (const auto& edges : succ) num_edges += edges.size();
+  if (n > 64 || num_edges > 400) return std::nullopt;
+  // Support of the guards.
+  std::vector<int> vars;
+  {
+    std::unordered_set<int> seen;
+    std::vector<int> stack;
+    for (const auto& edges : succ)
+      for (const TgbaEdge& e : edges) stack.push_back(e.guard.id());
+    while (!stack.empty()) {
+      int r = stack.back();
+      stack.pop_back();
+      if (r <= 1 || !seen.insert(r).second) continue;
+      int v = ::bdd_var(r);
+      if (std::find(vars.begin(), vars.end(), v) == vars.end()) {
+        vars.push_back(v);
+        if (vars.size() > 8) return std::nullopt;
+      }
+      stack.push_back(bdd_low(r));
+      stack.push_back(bdd_high(r));
+    }
+  }
+  const unsigned nv = static_cast<unsigned>(vars.size());
+  const unsigned num_letters = 1u << nv;
+  const unsigned words = (num_letters + 63) / 64;
+  // with_var[i]: the letters where variable vars[i] is true.
+  std::vector<LetterSet> with_var(nv, LetterSet{});
+  for (unsigned l = 0; l < num_letters; ++l)
+    for (unsigned i = 0; i < nv; ++i)
+      if (l >> i & 1) with_var[i][l / 64] |= std::uint64_t{1} << (l % 64);
+  LetterSet all{};
+  for (unsigned l = 0; l < num_letters; ++l) all[l / 64] |= std::uint64_t{1} << (l % 64);
+  std::unordered_map<int, LetterSet> memo;
+  auto letters = [&](auto& self, int r) -> LetterSet {
+    if (r == 0) return LetterSet{};
+    if (r == 1) return all;
+    if (auto it = memo.find(r); it != memo.end()) return it->second;
+    const unsigned i =
+        static_cast<unsigned>(std::find(vars.begin(), vars.end(), ::bdd_var(r)) - vars.begin());
+    LetterSet lo = self(self, bdd_low(r)), hi = self(self, bdd_high(r)), m{};
+    for (unsigned w = 0; w < words; ++w)
+      m[w] = (lo[w] & ~with_var[i][w]) | (hi[w] & with_var[i][w]);
+    memo.emplace(r, m);
+    return m;
+  };
+  const Marks kmask = k >= 64 ? ~Marks{0} : (Marks{1} << k) - 1;
+  std::vector<std::vector<LetterSet>> mask(n);
+  for (std::size_t s = 0; s < n; ++s)
+    for (const TgbaEdge& e : succ[s]) mask[s].push_back(letters(letters, e.guard.id()));
+  // rel[s * n + t]: t simulates s.
+  std::vector<char> rel(n * n, 1), next(n * n);
+  auto simulates = [&](std::size_t s, std::size_t t) {
+    if (!label.empty() && (label[s] & ~label[t]) != 0) return false;
+    for (std::size_t i = 0; i < succ[s].size(); ++i) {
+      const TgbaEdge& e = succ[s][i];
+      const Marks acc = e.acc & kmask;
+      LetterSet cover{};
+      for (std::size_t j = 0; j < succ[t].size(); ++j) {
+        const TgbaEdge& o = succ[t][j];
+        if ((acc & ~o.acc) != 0 || !rel[e.dst * n + o.dst]) continue;
+        for (unsigned w = 0; w < words; ++w) cover[w] |= mask[t][j][w];
+      }
+      for (unsigned w = 0; w < words; ++w)
+        if (mask[s][i][w] & ~cover[w]) return false;
+    }
+    return true;
+  };
+  for (;;) {
+    for (std::size_t s = 0; s < n; ++s)
+      for (std::size_t t = 0; t < n; ++t)
+        next[s * n + t] = s == t || (rel[s * n + t] && simulates(s, t));
+    if (next == rel) break;
+    rel.swap(next);
+  }
+  Simulation res;
+  res.cls.assign(n, 0);
+  std::vector<std::size_t> rep;
+  for (std::size_t s = 0; s < n; ++s) {
+    std::size_t c = 0;
+    while (c < rep.size() && !(rel[s * n + rep[c]] && rel[rep[c] * n + s])) ++c;
+    if (c == rep.size()) rep.push_back(s);
+    res.cls[s] = c;
+  }
+  res.num_classes = rep.size();
+  res.sim.assign(rep.size(), std::vector<bool>(rep.size(), false));
+  for (std::size_t i = 0; i < rep.size(); ++i)
+    for (std::size_t j = 0; j < rep.size(); ++j) res.sim[i][j] = rel[rep[i] * n + rep[j]] != 0;
+  return res;
+}
+
 Simulation compute_simulation(const std::vector<std::vector<TgbaEdge>>& succ, unsigned k,
                               const std::vector<unsigned>& label, unsigned num_labels) {
+  if (auto r = explicit_simulation(succ, k, label)) return *r;
   const std::size_t n = succ.size();
   const int base = bdd_num_ap_vars();
   auto need_vars = [&](std::size_t count) {

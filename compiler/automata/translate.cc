@@ -65,15 +65,19 @@ Tgba remerge(const Tgba& t) {
 }
 
 /// SCC filtering and direct simulation, to a fixpoint (at most 3 rounds);
-/// with `reverse`, reverse simulation too.
-Nba reduce_ba(const Nba& b, bool reverse = false) {
+/// with `reverse`, reverse simulation too. With `reduced`, `b` is already
+/// the result of reduce_ba without reverse, so the first round starts with
+/// the reverse simulation.
+Nba reduce_ba(const Nba& b, bool reverse = false, bool reduced = false) {
   Tgba t = tgba_of_nba(b);
   for (int round = 0; round < 3; ++round) {
     std::size_t before = t.num_states();
-    t = scc_filter(t);
-    restore_state_based(t);
-    t = remerge(t);
-    t = direct_simulation(t);
+    if (round > 0 || !reduced) {
+      t = scc_filter(t);
+      restore_state_based(t);
+      t = remerge(t);
+      t = direct_simulation(t);
+    }
     if (reverse) {
       // As a TGBA first: the quotient is usable when, after SCC filtering,
       // the edges of each state inside its SCC agree on their marks (the
@@ -346,7 +350,8 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
       first = false;
       if (b.num_states() <= t.num_states()) break;  // as small as the TGBA: good enough
     }
-    if (reverse && b.num_states() > 1 && b.num_states() <= kReverseMax) b = reduce_ba(b, true);
+    if (reverse && b.num_states() > 1 && b.num_states() <= kReverseMax)
+      b = reduce_ba(b, true, true);
     // Large automata here are products of independent obligations (like
     // F a & F b & ...), already deterministic: the subset construction
     // would only cost time.
