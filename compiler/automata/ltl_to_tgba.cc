@@ -96,7 +96,8 @@ class Isop {
 
 class Translator {
  public:
-  Translator(Formula f, bool simplify_states) : simplify_states_(simplify_states) {
+  Translator(Formula f, bool simplify_states, std::vector<Formula>* state_formulas)
+      : simplify_states_(simplify_states), deferred_(state_formulas) {
     aps_ = ltl::atomic_propositions(f);
     for (Formula ap : aps_) bdd_var(ap);
     base_ = bdd_num_ap_vars();
@@ -176,7 +177,12 @@ class Translator {
       return jt->second;
     }
     StateId s = t.add_state();
-    t.names.push_back(ltl::to_string(f));
+    if (deferred_) {
+      t.names.push_back(kDeferredName + std::to_string(deferred_->size()));
+      deferred_->push_back(f);
+    } else {
+      t.names.push_back(ltl::to_string(f));
+    }
     state_id_.emplace(f, s);
     state_of_tr_.emplace(key, s);
     state_formula_.push_back(f);
@@ -267,6 +273,7 @@ class Translator {
   }
 
   bool simplify_states_;
+  std::vector<Formula>* deferred_;
   Formula root_;
   std::vector<Formula> aps_;
   int base_ = 0;
@@ -284,7 +291,23 @@ class Translator {
 
 Tgba ltl_to_tgba(Formula f, bool simplify_states) {
   ensure_bdd_init();
-  return Translator(f, simplify_states).run();
+  return Translator(f, simplify_states, nullptr).run();
+}
+
+Tgba ltl_to_tgba(Formula f, bool simplify_states, std::vector<Formula>& state_formulas) {
+  ensure_bdd_init();
+  return Translator(f, simplify_states, &state_formulas).run();
+}
+
+void resolve_deferred_names(std::vector<std::string>& names,
+                            const std::vector<Formula>& state_formulas) {
+  for (std::string& name : names) {
+    if (name.empty() || name[0] != kDeferredName[0]) continue;
+    std::size_t end = 1;
+    while (end < name.size() && name[end] >= '0' && name[end] <= '9') ++end;
+    const std::size_t idx = std::stoul(name.substr(1, end - 1));
+    name = ltl::to_string(state_formulas.at(idx)) + name.substr(end);
+  }
 }
 
 }  // namespace vrpc::automata

@@ -5,6 +5,9 @@
 // MASCOTS 2004).
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "compiler/automata/tgba.h"
 #include "compiler/ltl/formula.h"
 
@@ -25,5 +28,20 @@ namespace vrpc::automata {
 /// `merge_states` is false, only syntactically equal formulas merge (for
 /// testing). Throws std::length_error above 64 eventualities.
 Tgba ltl_to_tgba(ltl::Formula f, bool merge_states = true);
+
+/// The first character of a deferred state name (see below).
+inline constexpr char kDeferredName[] = "\x01";
+
+/// As above, but the state names are only placeholders (kDeferredName
+/// followed by an index into `state_formulas`, where the state formulas are
+/// appended): printing formulas is left to resolve_deferred_names, once, on
+/// the names that survive the reductions (which keep or extend names).
+Tgba ltl_to_tgba(ltl::Formula f, bool merge_states, std::vector<ltl::Formula>& state_formulas);
+
+/// Replaces, in each name that starts with a placeholder of
+/// ltl_to_tgba(f, merge_states, state_formulas), the placeholder by the
+/// printed state formula (the rest of the name, like " @1", is kept).
+void resolve_deferred_names(std::vector<std::string>& names,
+                            const std::vector<ltl::Formula>& state_formulas);
 
 }  // namespace vrpc::automata

@@ -313,7 +313,8 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
 
 Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions& opts,
                          bool try_wdba, bool reverse) {
-  Tgba t = ltl_to_tgba(g, opts.simplify);
+  std::vector<ltl::Formula> state_formulas;
+  Tgba t = ltl_to_tgba(g, opts.simplify, state_formulas);
   if (opts.reduce) {
     t = scc_filter(t);
     if (t.num_states() > 1) t = scc_filter(direct_simulation(t));
@@ -359,6 +360,7 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
       try_minimize_obligation(f, g, b, opts);
   }
   b.aps = ltl::atomic_propositions(f);
+  resolve_deferred_names(b.names, state_formulas);
   return b;
 }
 
