@@ -8,8 +8,8 @@
 // Usage: bench_ltl [DIR] [--per-formula] [--repeat N]
 //   DIR defaults to $VRPC_LTL_BENCH_DIR, else the compiled-in path.
 //   --per-formula lists every formula where we have more states than Spot -B,
-//   and every formula taking over 10 ms; --list prints the states and
-//   edges of every formula.
+//   and every formula taking over 10 ms; --list prints the states, edges
+//   and time of every formula.
 // bench_ltl --formula TEXT prints the simplified formula and the automaton
 // size of one formula (for investigating).
 #include <algorithm>
@@ -269,7 +269,8 @@ int main(int argc, char** argv) {
                          std::to_string(best) + " ms, " + std::to_string(s) +
                          " states: " + formulas[k]);
       if (list_all)
-        std::printf("%s[%zu] %ld %ld\n", suite, k, static_cast<long>(s), static_cast<long>(e));
+        std::printf("%s[%zu] %ld %ld %.4f ms\n", suite, k, static_cast<long>(s),
+                    static_cast<long>(e), best);
       if (per_formula && rf.spot_states >= 0 && s > rf.spot_states)
         bigger.push_back(std::string(suite) + "[" + std::to_string(k) + "] ours " +
                          std::to_string(s) + " spot " + std::to_string(rf.spot_states) + ": " +

@@ -58,16 +58,17 @@ class Isop {
     e.var = bdd_level2var(level);
     bdd l0 = vl == level ? bdd_low(lo) : lo, l1 = vl == level ? bdd_high(lo) : lo;
     bdd h0 = vh == level ? bdd_low(hi) : hi, h1 = vh == level ? bdd_high(hi) : hi;
-    e.lo0 = l0 & !h1;
+    // a - b is a & !b in one operation.
+    e.lo0 = l0 - h1;
     e.hi0 = h0;
     bdd r0 = compute(e.lo0, e.hi0);
-    e.lo1 = l1 & !h0;
+    e.lo1 = l1 - h0;
     e.hi1 = h1;
     bdd r1 = compute(e.lo1, e.hi1);
-    e.los = (l0 & !r0) | (l1 & !r1);
+    e.los = (l0 - r0) | (l1 - r1);
     e.his = h0 & h1;
     bdd rs = compute(e.los, e.his);
-    e.result = (bdd_nithvar(e.var) & r0) | (bdd_ithvar(e.var) & r1) | rs;
+    e.result = bdd_ite(bdd_ithvar(e.var), r1, r0) | rs;
     bdd result = e.result;
     keep_.push_back(lo);
     keep_.push_back(hi);
