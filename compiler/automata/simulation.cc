@@ -1,13 +1,12 @@
 #include "compiler/automata/simulation.h"
 
 #include <algorithm>
-#include <array>
 #include <cstdint>
 #include <optional>
 #include <unordered_map>
-#include <unordered_set>
 
 #include "compiler/automata/bdd_dict.h"
+#include "compiler/automata/letter_set.h"
 
 namespace vrpc::automata {
 
@@ -24,10 +23,6 @@ struct Simulation {
   std::size_t num_classes = 1;
 };
 
-/// Letter sets of up to 2^8 letters, one bit per valuation of the support
-/// variables.
-using LetterSet = std::array<std::uint64_t, 4>;
-
 /// The same greatest simulation as compute_simulation, computed on explicit
 /// letter sets when the guards depend on at most 8 variables and the
 /// automaton is small (no BDD is built: the relation is refined state by
@@ -37,56 +32,17 @@ std::optional<Simulation> explicit_simulation(const std::vector<std::vector<Tgba
                                               unsigned k, const std::vector<unsigned>& label) {
   const std::size_t n = succ.size();
   // Each round tests every pair of states against every pair of their edges.
-  std::size_t num_edges = 0;
-  for (const auto& edges : succ) num_edges += edges.size();
-  if (n > 64 || num_edges > 400) return std::nullopt;
-  // Support of the guards.
-  std::vector<int> vars;
-  {
-    std::unordered_set<int> seen;
-    std::vector<int> stack;
-    for (const auto& edges : succ)
-      for (const TgbaEdge& e : edges) stack.push_back(e.guard.id());
-    while (!stack.empty()) {
-      int r = stack.back();
-      stack.pop_back();
-      if (r <= 1 || !seen.insert(r).second) continue;
-      int v = ::bdd_var(r);
-      if (std::find(vars.begin(), vars.end(), v) == vars.end()) {
-        vars.push_back(v);
-        if (vars.size() > 8) return std::nullopt;
-      }
-      stack.push_back(bdd_low(r));
-      stack.push_back(bdd_high(r));
-    }
-  }
-  const unsigned nv = static_cast<unsigned>(vars.size());
-  const unsigned num_letters = 1u << nv;
-  const unsigned words = (num_letters + 63) / 64;
-  // with_var[i]: the letters where variable vars[i] is true.
-  std::vector<LetterSet> with_var(nv, LetterSet{});
-  for (unsigned l = 0; l < num_letters; ++l)
-    for (unsigned i = 0; i < nv; ++i)
-      if (l >> i & 1) with_var[i][l / 64] |= std::uint64_t{1} << (l % 64);
-  LetterSet all{};
-  for (unsigned l = 0; l < num_letters; ++l) all[l / 64] |= std::uint64_t{1} << (l % 64);
-  std::unordered_map<int, LetterSet> memo;
-  auto letters = [&](auto& self, int r) -> LetterSet {
-    if (r == 0) return LetterSet{};
-    if (r == 1) return all;
-    if (auto it = memo.find(r); it != memo.end()) return it->second;
-    const unsigned i =
-        static_cast<unsigned>(std::find(vars.begin(), vars.end(), ::bdd_var(r)) - vars.begin());
-    LetterSet lo = self(self, bdd_low(r)), hi = self(self, bdd_high(r)), m{};
-    for (unsigned w = 0; w < words; ++w)
-      m[w] = (lo[w] & ~with_var[i][w]) | (hi[w] & with_var[i][w]);
-    memo.emplace(r, m);
-    return m;
-  };
+  std::vector<bdd> guards;
+  for (const auto& edges : succ)
+    for (const TgbaEdge& e : edges) guards.push_back(e.guard);
+  if (n > 64 || guards.size() > 400) return std::nullopt;
+  std::optional<LetterSpace> space = LetterSpace::of(guards);
+  if (!space) return std::nullopt;
+  const unsigned words = space->words();
   const Marks kmask = k >= 64 ? ~Marks{0} : (Marks{1} << k) - 1;
   std::vector<std::vector<LetterSet>> mask(n);
   for (std::size_t s = 0; s < n; ++s)
-    for (const TgbaEdge& e : succ[s]) mask[s].push_back(letters(letters, e.guard.id()));
+    for (const TgbaEdge& e : succ[s]) mask[s].push_back(space->letters(e.guard));
   // rel[s * n + t]: t simulates s.
   std::vector<char> rel(n * n, 1), next(n * n);
   auto simulates = [&](std::size_t s, std::size_t t) {
@@ -100,8 +56,7 @@ std::optional<Simulation> explicit_simulation(const std::vector<std::vector<Tgba
         if ((acc & ~o.acc) != 0 || !rel[e.dst * n + o.dst]) continue;
         for (unsigned w = 0; w < words; ++w) cover[w] |= mask[t][j][w];
       }
-      for (unsigned w = 0; w < words; ++w)
-        if (mask[s][i][w] & ~cover[w]) return false;
+      if (!space->subset(mask[s][i], cover)) return false;
     }
     return true;
   };

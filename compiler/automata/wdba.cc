@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "compiler/automata/bdd_dict.h"
+#include "compiler/automata/letter_set.h"
 #include "compiler/automata/tgba.h"
 
 namespace vrpc::automata {
@@ -62,10 +63,241 @@ std::vector<int> scc_all(const Adj& adj, int& count) {
   return comp;
 }
 
+/// Weak acceptance, usefulness and colours of a subset automaton: `dadj`
+/// lists the successors of each subset (one per edge), `sets` the states of
+/// `a` in each subset, and `meets(p, i, q, j)` whether edge i of subset p
+/// and edge j of state q of `a` share a letter.
+template <class Meets>
+void weak_colors(const Adj& dadj, const std::vector<std::vector<StateId>>& sets, const Nba& a,
+                 Meets meets, std::vector<bool>& acc, std::vector<bool>& useful) {
+  const std::size_t n = dadj.size();
+  int ncomp = 0;
+  std::vector<int> comp = scc_all(dadj, ncomp);
+  // Product nodes (subset, state of a) inside each component.
+  std::map<std::pair<StateId, StateId>, std::uint32_t> pid;
+  std::vector<std::pair<StateId, StateId>> pnode;
+  for (StateId p = 0; p < n; ++p)
+    for (StateId q : sets[p]) {
+      pid.emplace(std::make_pair(p, q), static_cast<std::uint32_t>(pnode.size()));
+      pnode.emplace_back(p, q);
+    }
+  Adj padj(pnode.size());
+  for (std::uint32_t i = 0; i < pnode.size(); ++i) {
+    auto [p, q] = pnode[i];
+    for (std::size_t k = 0; k < dadj[p].size(); ++k) {
+      const StateId dst = dadj[p][k];
+      if (comp[dst] != comp[p]) continue;
+      for (std::size_t j = 0; j < a.out[q].size(); ++j)
+        if (meets(p, k, q, j)) {
+          auto it = pid.find({dst, a.out[q][j].dst});
+          if (it != pid.end()) padj[i].push_back(it->second);
+        }
+    }
+  }
+  int npcomp = 0;
+  std::vector<int> pcomp = scc_all(padj, npcomp);
+  std::vector<bool> pcomp_cycle(npcomp, false), pcomp_acc(npcomp, false);
+  for (std::uint32_t i = 0; i < pnode.size(); ++i) {
+    if (a.accepting[pnode[i].second]) pcomp_acc[pcomp[i]] = true;
+    for (std::uint32_t j : padj[i])
+      if (pcomp[j] == pcomp[i]) pcomp_cycle[pcomp[i]] = true;
+  }
+  std::vector<bool> comp_acc(ncomp, false);
+  for (std::uint32_t i = 0; i < pnode.size(); ++i)
+    if (pcomp_cycle[pcomp[i]] && pcomp_acc[pcomp[i]]) comp_acc[comp[pnode[i].first]] = true;
+  std::vector<bool> comp_cycle(ncomp, false);
+  for (StateId p = 0; p < n; ++p)
+    for (std::uint32_t t : dadj[p])
+      if (comp[t] == comp[p]) comp_cycle[comp[p]] = true;
+  // ---- useful states: those reaching an accepting component ----
+  // Tarjan numbers components in reverse topological order.
+  std::vector<bool> useful_comp(ncomp, false);
+  std::vector<std::vector<StateId>> members(ncomp);
+  for (StateId p = 0; p < n; ++p) members[comp[p]].push_back(p);
+  for (int c = 0; c < ncomp; ++c) {
+    bool u = comp_acc[c] && comp_cycle[c];
+    for (StateId p : members[c])
+      for (std::uint32_t t : dadj[p])
+        if (comp[t] != c && useful_comp[comp[t]]) u = true;
+    useful_comp[c] = u;
+  }
+  // Colors (DEK'07 §4): successors first, an accepting component takes the
+  // largest even color not above its successors' minimum, a rejecting one
+  // the largest odd; a transient component takes that minimum itself, so its
+  // (irrelevant) acceptance matches what follows and Moore can merge it.
+  const int top = 2 * ncomp + 2;
+  std::vector<int> color(ncomp, top);
+  for (int c = 0; c < ncomp; ++c) {
+    if (!useful_comp[c]) continue;
+    int m = top;
+    for (StateId p : members[c])
+      for (std::uint32_t t : dadj[p])
+        if (comp[t] != c && useful_comp[comp[t]]) m = std::min(m, color[comp[t]]);
+    if (!comp_cycle[c])
+      color[c] = m;
+    else if (comp_acc[c])
+      color[c] = m % 2 == 0 ? m : m - 1;
+    else
+      color[c] = m % 2 == 1 ? m : m - 1;
+  }
+  acc.assign(n, false);
+  useful.assign(n, false);
+  for (StateId p = 0; p < n; ++p) {
+    acc[p] = color[comp[p]] % 2 == 0;
+    useful[p] = useful_comp[comp[p]];
+  }
+}
+
+/// minimize_wdba on explicit letter sets, when the guards of `a` depend on
+/// at most LetterSpace::kMaxVars variables: the same subsets in the same
+/// order, the same atoms, the same partition, hence the same automaton,
+/// without building BDDs but for the result's guards. Returns nullopt when
+/// not applicable, else minimize_wdba's answer.
+std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size_t max_states) {
+  std::vector<bdd> guards;
+  for (const auto& edges : a.out)
+    for (const NbaEdge& e : edges) guards.push_back(e.guard);
+  std::optional<LetterSpace> space = LetterSpace::of(guards);
+  if (!space) return std::nullopt;
+  const unsigned words = space->words();
+  std::vector<std::vector<LetterSet>> amask(a.num_states());
+  for (StateId q = 0; q < a.num_states(); ++q)
+    for (const NbaEdge& e : a.out[q]) amask[q].push_back(space->letters(e.guard));
+  // ---- subset construction ----
+  std::map<std::vector<StateId>, StateId> id;
+  std::vector<std::vector<StateId>> sets;
+  std::vector<std::vector<std::pair<StateId, LetterSet>>> dout;  // sorted by destination
+  std::deque<StateId> todo;
+  auto get = [&](std::vector<StateId> s) -> StateId {
+    auto [it, fresh] = id.emplace(s, 0);
+    if (fresh) {
+      it->second = static_cast<StateId>(sets.size());
+      sets.push_back(std::move(s));
+      dout.emplace_back();
+      todo.push_back(it->second);
+    }
+    return it->second;
+  };
+  const StateId initial = get({a.initial});
+  while (!todo.empty()) {
+    if (sets.size() > max_states) return std::optional<Nba>{};
+    const StateId p = todo.front();
+    todo.pop_front();
+    std::vector<std::pair<StateId, const LetterSet*>> edges;
+    for (StateId q : sets[p])
+      for (std::size_t j = 0; j < a.out[q].size(); ++j)
+        edges.emplace_back(a.out[q][j].dst, &amask[q][j]);
+    std::vector<LetterSet> atoms;
+    LetterSet any{};
+    for (const auto& e : edges)
+      for (unsigned w = 0; w < words; ++w) any[w] |= (*e.second)[w];
+    if (!space->empty(any)) atoms.push_back(any);
+    std::vector<LetterSet> seen_guards;
+    for (const auto& e : edges) {
+      const LetterSet& g = *e.second;
+      if (std::find(seen_guards.begin(), seen_guards.end(), g) != seen_guards.end()) continue;
+      seen_guards.push_back(g);
+      std::vector<LetterSet> next;
+      for (const LetterSet& at : atoms) {
+        LetterSet in{}, out{};
+        for (unsigned w = 0; w < words; ++w) {
+          in[w] = at[w] & g[w];
+          out[w] = at[w] & ~g[w];
+        }
+        if (!space->empty(in)) next.push_back(in);
+        if (!space->empty(out)) next.push_back(out);
+      }
+      atoms = std::move(next);
+    }
+    for (const LetterSet& at : atoms) {
+      std::vector<StateId> succ;
+      for (const auto& e : edges)
+        if (space->intersects(*e.second, at)) succ.push_back(e.first);
+      std::sort(succ.begin(), succ.end());
+      succ.erase(std::unique(succ.begin(), succ.end()), succ.end());
+      const StateId t = get(std::move(succ));
+      auto& es = dout[p];
+      auto it = std::lower_bound(es.begin(), es.end(), t,
+                                 [](const auto& e, StateId d) { return e.first < d; });
+      if (it != es.end() && it->first == t)
+        for (unsigned w = 0; w < words; ++w) it->second[w] |= at[w];
+      else
+        es.insert(it, {t, at});
+    }
+  }
+  const std::size_t n = sets.size();
+  Adj dadj(n);
+  for (StateId p = 0; p < n; ++p)
+    for (const auto& e : dout[p]) dadj[p].push_back(e.first);
+  std::vector<bool> acc, useful;
+  weak_colors(
+      dadj, sets, a,
+      [&](StateId p, std::size_t k, StateId q, std::size_t j) {
+        return space->intersects(dout[p][k].second, amask[q][j]);
+      },
+      acc, useful);
+  if (!useful[initial]) {
+    Nba empty;
+    empty.aps = a.aps;
+    empty.add_state(false);
+    return std::optional<Nba>(std::move(empty));
+  }
+  // ---- Moore minimization: per letter, the class of the successor ----
+  std::vector<std::size_t> cls(n, 0);
+  std::size_t num = 0;
+  {
+    int first_acc = -1, first_rej = -1;
+    for (StateId p = 0; p < n; ++p) {
+      if (!useful[p]) continue;
+      int& slot = acc[p] ? first_acc : first_rej;
+      if (slot < 0) slot = static_cast<int>(num++);
+      cls[p] = static_cast<std::size_t>(slot);
+    }
+  }
+  const unsigned letters = space->num_letters();
+  for (;;) {
+    std::map<std::vector<long>, std::size_t> of_sig;
+    std::vector<std::size_t> ncls(n, 0);
+    std::vector<long> sig(letters + 1);
+    for (StateId p = 0; p < n; ++p) {
+      if (!useful[p]) continue;
+      std::fill(sig.begin(), sig.end(), -1);
+      sig[letters] = acc[p] ? 1 : 0;
+      for (const auto& [dst, m] : dout[p]) {
+        if (!useful[dst]) continue;
+        for (unsigned w = 0; w < words; ++w)
+          for (std::uint64_t bits = m[w]; bits != 0; bits &= bits - 1)
+            sig[64 * w + static_cast<unsigned>(__builtin_ctzll(bits))] =
+                static_cast<long>(cls[dst]);
+      }
+      auto [it, fresh] = of_sig.emplace(sig, of_sig.size());
+      ncls[p] = it->second;
+    }
+    const std::size_t nnum = of_sig.size();
+    const bool stable = nnum == num;
+    cls = std::move(ncls);
+    num = nnum;
+    if (stable) break;
+  }
+  Nba r;
+  r.aps = a.aps;
+  std::vector<StateId> rep(num, UINT32_MAX);
+  for (StateId p = 0; p < n; ++p)
+    if (useful[p] && rep[cls[p]] == UINT32_MAX) rep[cls[p]] = p;
+  for (std::size_t c = 0; c < num; ++c) r.add_state(acc[rep[c]]);
+  r.initial = static_cast<StateId>(cls[initial]);
+  for (std::size_t c = 0; c < num; ++c)
+    for (const auto& [dst, m] : dout[rep[c]])
+      if (useful[dst])
+        r.add_edge(static_cast<StateId>(c), static_cast<StateId>(cls[dst]), space->to_bdd(m));
+  return std::optional<Nba>(std::move(r));
+}
+
 }  // namespace
 
 std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states) {
   ensure_bdd_init();
+  if (auto r = minimize_wdba_explicit(a, max_states)) return *r;
   // ---- subset construction ----
   std::map<std::vector<StateId>, StateId> id;
   std::vector<std::vector<StateId>> sets;
@@ -122,79 +354,13 @@ std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states) {
   Adj dadj(n);
   for (StateId p = 0; p < n; ++p)
     for (const NbaEdge& e : d.out[p]) dadj[p].push_back(e.dst);
-  int ncomp = 0;
-  std::vector<int> comp = scc_all(dadj, ncomp);
-  // Product nodes (subset, state of a) inside each component.
-  std::map<std::pair<StateId, StateId>, std::uint32_t> pid;
-  std::vector<std::pair<StateId, StateId>> pnode;
-  for (StateId p = 0; p < n; ++p)
-    for (StateId q : sets[p]) {
-      pid.emplace(std::make_pair(p, q), static_cast<std::uint32_t>(pnode.size()));
-      pnode.emplace_back(p, q);
-    }
-  Adj padj(pnode.size());
-  for (std::uint32_t i = 0; i < pnode.size(); ++i) {
-    auto [p, q] = pnode[i];
-    for (const NbaEdge& de : d.out[p]) {
-      if (comp[de.dst] != comp[p]) continue;
-      for (const NbaEdge& ae : a.out[q])
-        if ((ae.guard & de.guard) != bddfalse) {
-          auto it = pid.find({de.dst, ae.dst});
-          if (it != pid.end()) padj[i].push_back(it->second);
-        }
-    }
-  }
-  int npcomp = 0;
-  std::vector<int> pcomp = scc_all(padj, npcomp);
-  std::vector<bool> pcomp_cycle(npcomp, false), pcomp_acc(npcomp, false);
-  for (std::uint32_t i = 0; i < pnode.size(); ++i) {
-    if (a.accepting[pnode[i].second]) pcomp_acc[pcomp[i]] = true;
-    for (std::uint32_t j : padj[i])
-      if (pcomp[j] == pcomp[i]) pcomp_cycle[pcomp[i]] = true;
-  }
-  std::vector<bool> comp_acc(ncomp, false);
-  for (std::uint32_t i = 0; i < pnode.size(); ++i)
-    if (pcomp_cycle[pcomp[i]] && pcomp_acc[pcomp[i]]) comp_acc[comp[pnode[i].first]] = true;
-  std::vector<bool> comp_cycle(ncomp, false);
-  for (StateId p = 0; p < n; ++p)
-    for (std::uint32_t t : dadj[p])
-      if (comp[t] == comp[p]) comp_cycle[comp[p]] = true;
-  // ---- useful states: those reaching an accepting component ----
-  // Tarjan numbers components in reverse topological order.
-  std::vector<bool> useful_comp(ncomp, false);
-  std::vector<std::vector<StateId>> members(ncomp);
-  for (StateId p = 0; p < n; ++p) members[comp[p]].push_back(p);
-  for (int c = 0; c < ncomp; ++c) {
-    bool u = comp_acc[c] && comp_cycle[c];
-    for (StateId p : members[c])
-      for (std::uint32_t t : dadj[p])
-        if (comp[t] != c && useful_comp[comp[t]]) u = true;
-    useful_comp[c] = u;
-  }
-  // Colors (DEK'07 §4): successors first, an accepting component takes the
-  // largest even color not above its successors' minimum, a rejecting one
-  // the largest odd; a transient component takes that minimum itself, so its
-  // (irrelevant) acceptance matches what follows and Moore can merge it.
-  const int top = 2 * ncomp + 2;
-  std::vector<int> color(ncomp, top);
-  for (int c = 0; c < ncomp; ++c) {
-    if (!useful_comp[c]) continue;
-    int m = top;
-    for (StateId p : members[c])
-      for (std::uint32_t t : dadj[p])
-        if (comp[t] != c && useful_comp[comp[t]]) m = std::min(m, color[comp[t]]);
-    if (!comp_cycle[c])
-      color[c] = m;
-    else if (comp_acc[c])
-      color[c] = m % 2 == 0 ? m : m - 1;
-    else
-      color[c] = m % 2 == 1 ? m : m - 1;
-  }
-  std::vector<bool> acc(n), useful(n);
-  for (StateId p = 0; p < n; ++p) {
-    acc[p] = color[comp[p]] % 2 == 0;
-    useful[p] = useful_comp[comp[p]];
-  }
+  std::vector<bool> acc, useful;
+  weak_colors(
+      dadj, sets, a,
+      [&](StateId p, std::size_t k, StateId q, std::size_t j) {
+        return (a.out[q][j].guard & d.out[p][k].guard) != bddfalse;
+      },
+      acc, useful);
   if (!useful[d.initial]) {
     Nba empty;
     empty.aps = a.aps;

@@ -1,0 +1,94 @@
+#include "compiler/automata/letter_set.h"
+
+#include <algorithm>
+#include <unordered_set>
+
+namespace vrpc::automata {
+
+std::optional<LetterSpace> LetterSpace::of(const std::vector<bdd>& guards) {
+  LetterSpace sp;
+  std::unordered_set<int> seen;
+  std::vector<int> stack;
+  for (const bdd& g : guards) stack.push_back(g.id());
+  while (!stack.empty()) {
+    const int r = stack.back();
+    stack.pop_back();
+    if (r <= 1 || !seen.insert(r).second) continue;
+    const int v = ::bdd_var(r);
+    if (std::find(sp.vars_.begin(), sp.vars_.end(), v) == sp.vars_.end()) {
+      if (sp.vars_.size() == kMaxVars) return std::nullopt;
+      sp.vars_.push_back(v);
+    }
+    stack.push_back(::bdd_low(r));
+    stack.push_back(::bdd_high(r));
+  }
+  const auto nv = static_cast<unsigned>(sp.vars_.size());
+  sp.num_letters_ = 1u << nv;
+  sp.words_ = (sp.num_letters_ + 63) / 64;
+  sp.with_var_.assign(nv, LetterSet{});
+  for (unsigned l = 0; l < sp.num_letters_; ++l) {
+    sp.all_[l / 64] |= std::uint64_t{1} << (l % 64);
+    for (unsigned i = 0; i < nv; ++i)
+      if (l >> i & 1) sp.with_var_[i][l / 64] |= std::uint64_t{1} << (l % 64);
+  }
+  return sp;
+}
+
+LetterSet LetterSpace::letters(const bdd& guard) {
+  // Iterative post-order over the nodes not yet memoized.
+  const int root = guard.id();
+  auto known = [&](int r) { return r <= 1 || memo_.count(r) != 0; };
+  auto value = [&](int r) { return r == 0 ? LetterSet{} : r == 1 ? all_ : memo_.at(r); };
+  std::vector<int> stack{root};
+  while (!stack.empty()) {
+    const int r = stack.back();
+    if (known(r)) {
+      stack.pop_back();
+      continue;
+    }
+    const int lo = ::bdd_low(r), hi = ::bdd_high(r);
+    if (!known(lo) || !known(hi)) {
+      if (!known(lo)) stack.push_back(lo);
+      if (!known(hi)) stack.push_back(hi);
+      continue;
+    }
+    const auto i = static_cast<std::size_t>(std::find(vars_.begin(), vars_.end(), ::bdd_var(r)) -
+                                            vars_.begin());
+    const LetterSet l = value(lo), h = value(hi);
+    LetterSet m{};
+    for (unsigned w = 0; w < words_; ++w)
+      m[w] = (l[w] & ~with_var_[i][w]) | (h[w] & with_var_[i][w]);
+    memo_.emplace(r, m);
+    stack.pop_back();
+  }
+  return value(root);
+}
+
+bdd LetterSpace::build(unsigned lo, unsigned count, const LetterSet& s) const {
+  // The letters lo .. lo + count - 1 (an aligned power of two): all in s,
+  // none in s, or split on the variable of the highest bit.
+  bool any = false, every = true;
+  if (count >= 64) {
+    for (unsigned w = lo / 64; w < (lo + count) / 64; ++w) {
+      any = any || s[w] != 0;
+      every = every && s[w] == ~std::uint64_t{0};
+    }
+  } else {
+    const std::uint64_t mask = ((std::uint64_t{1} << count) - 1) << (lo % 64);
+    const std::uint64_t bits = s[lo / 64] & mask;
+    any = bits != 0;
+    every = bits == mask;
+  }
+  if (!any) return bddfalse;
+  if (every) return bddtrue;
+  const unsigned half = count / 2;
+  unsigned i = 0;
+  while ((1u << (i + 1)) < count) ++i;
+  return bdd_ite(bdd_ithvar(vars_[i]), build(lo + half, half, s), build(lo, half, s));
+}
+
+bdd LetterSpace::to_bdd(const LetterSet& s) const {
+  return build(0, num_letters_, s);
+}
+
+}  // namespace vrpc::automata
