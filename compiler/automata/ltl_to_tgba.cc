@@ -28,6 +28,12 @@ class Isop {
  public:
   /// Appends to `cover` cubes whose disjunction lies in [lo, hi].
   void run(const bdd& lo, const bdd& hi, std::vector<Cube>& cover) {
+    // The cover depends only on the BDDs (cubes are over variable indices),
+    // so the memo is shared by all translations; it is dropped when large.
+    if (memo_.size() > kMaxMemo) {
+      memo_.clear();
+      keep_.clear();
+    }
     compute(lo, hi);
     Cube prefix;
     emit(lo, hi, prefix, cover);
@@ -91,9 +97,16 @@ class Isop {
     emit(e.los, e.his, prefix, cover);
   }
 
+  static constexpr std::size_t kMaxMemo = 1 << 16;
   std::unordered_map<Key, Entry, KeyHash> memo_;
   std::vector<bdd> keep_;  // keeps the keys' nodes alive
 };
+
+/// The Isop memo shared by every translation.
+Isop& shared_isop() {
+  static Isop* isop = new Isop();
+  return *isop;
+}
 
 class Translator {
  public:
@@ -122,7 +135,7 @@ class Translator {
       Formula sf = state_formula_[s];
       bdd expansion = tr(sf);
       std::vector<Cube> cubes;
-      isop_.run(expansion, expansion, cubes);
+      shared_isop().run(expansion, expansion, cubes);
       for (const Cube& c : cubes) {
         bdd guard = bddtrue;
         std::vector<Formula> next;
@@ -282,7 +295,6 @@ class Translator {
   std::unordered_map<Formula, int> next_, promise_;
   std::vector<Formula> promises_;
   std::unordered_map<Formula, bdd> tr_;
-  Isop isop_;
   std::unordered_map<Formula, StateId> state_id_;
   std::unordered_map<int, StateId> state_of_tr_;  // expansion BDD id -> state
   std::vector<Formula> state_formula_;
