@@ -53,6 +53,12 @@ bool marks_agree_in_sccs(const Tgba& t) {
 /// Merges edges that differ only by their marks where one set of marks
 /// contains the other (after restore_state_based all marks of a state agree).
 Tgba remerge(const Tgba& t) {
+  bool duplicates = false;
+  for (const auto& edges : t.out)
+    for (std::size_t i = 0; i < edges.size() && !duplicates; ++i)
+      for (std::size_t j = i + 1; j < edges.size() && !duplicates; ++j)
+        duplicates = edges[i].dst == edges[j].dst && edges[i].acc == edges[j].acc;
+  if (!duplicates) return t;  // add_edge would rebuild the same edges in the same order
   Tgba r;
   r.aps = t.aps;
   r.num_sets = t.num_sets;
