@@ -26,8 +26,12 @@ using Cube = std::vector<std::pair<int, bool>>;  // (var, positive)
 /// tree with a prefix stack (no cover is copied).
 class Isop {
  public:
-  /// Appends to `cover` cubes whose disjunction lies in [lo, hi].
-  void run(const bdd& lo, const bdd& hi, std::vector<Cube>& cover) {
+  /// Appends to `cover` cubes whose disjunction lies in [lo, hi]. `hi` must
+  /// be positive unate in the variables from `positive_from` on (as the
+  /// expansions are in the next and promise variables), which saves
+  /// operations whose results are then known.
+  void run(const bdd& lo, const bdd& hi, int positive_from, std::vector<Cube>& cover) {
+    positive_from_ = positive_from;
     // The cover depends only on the BDDs (cubes are over variable indices),
     // so the memo is shared by all translations; it is dropped when large.
     if (memo_.size() > kMaxMemo) {
@@ -64,15 +68,17 @@ class Isop {
     e.var = bdd_level2var(level);
     bdd l0 = vl == level ? bdd_low(lo) : lo, l1 = vl == level ? bdd_high(lo) : lo;
     bdd h0 = vh == level ? bdd_low(hi) : hi, h1 = vh == level ? bdd_high(hi) : hi;
-    // a - b is a & !b in one operation.
-    e.lo0 = l0 - h1;
+    // a - b is a & !b in one operation. Where hi is positive unate in the
+    // variable, h0 <= h1, so l0 - h1 is false (l0 <= h0) and h0 & h1 is h0.
+    const bool unate = e.var >= positive_from_;
+    e.lo0 = unate ? bdd(bddfalse) : l0 - h1;
     e.hi0 = h0;
     bdd r0 = compute(e.lo0, e.hi0);
     e.lo1 = l1 - h0;
     e.hi1 = h1;
     bdd r1 = compute(e.lo1, e.hi1);
-    e.los = (l0 - r0) | (l1 - r1);
-    e.his = h0 & h1;
+    e.los = unate ? l0 | (l1 - r1) : (l0 - r0) | (l1 - r1);
+    e.his = unate ? h0 : h0 & h1;
     bdd rs = compute(e.los, e.his);
     e.result = bdd_ite(bdd_ithvar(e.var), r1, r0) | rs;
     bdd result = e.result;
@@ -98,6 +104,7 @@ class Isop {
   }
 
   static constexpr std::size_t kMaxMemo = 1 << 16;
+  int positive_from_ = INT32_MAX;
   std::unordered_map<Key, Entry, KeyHash> memo_;
   std::vector<bdd> keep_;  // keeps the keys' nodes alive
 };
@@ -135,7 +142,7 @@ class Translator {
       Formula sf = state_formula_[s];
       bdd expansion = tr(sf);
       std::vector<Cube> cubes;
-      shared_isop().run(expansion, expansion, cubes);
+      shared_isop().run(expansion, expansion, base_, cubes);
       for (const Cube& c : cubes) {
         bdd guard = bddtrue;
         std::vector<Formula> next;
