@@ -232,6 +232,11 @@ void try_minimize_obligation(ltl::Formula f, ltl::Formula g, Nba& b, const Trans
   if (b.num_states() <= 48 && is_deterministic(b)) return;
   auto w = minimize_wdba(b, 4 * b.num_states() + 16);
   if (!w) return;
+  // A minimal weak DBA has no two states simulating each other and no two
+  // edges on a letter, so the simulations do not shrink it: compare first.
+  if (w->num_states() > b.num_states() ||
+      (w->num_states() == b.num_states() && w->num_edges() >= b.num_edges()))
+    return;
   Nba wr = reduce_ba(*w);
   if (wr.num_states() > b.num_states() ||
       (wr.num_states() == b.num_states() && wr.num_edges() >= b.num_edges()))
