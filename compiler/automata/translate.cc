@@ -111,6 +111,20 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
 /// grows fast with the number of classes).
 constexpr std::size_t kReverseMax = 100;
 
+/// Whether `a` and `b` have the same states, acceptance and edges (names
+/// aside).
+bool same_structure(const Nba& a, const Nba& b) {
+  if (a.num_states() != b.num_states() || a.initial != b.initial || a.accepting != b.accepting)
+    return false;
+  for (StateId s = 0; s < a.num_states(); ++s) {
+    if (a.out[s].size() != b.out[s].size()) return false;
+    for (std::size_t i = 0; i < a.out[s].size(); ++i)
+      if (a.out[s][i].dst != b.out[s][i].dst || a.out[s][i].guard != b.out[s][i].guard)
+        return false;
+  }
+  return true;
+}
+
 /// Whether no state of `a` has two edges sharing a letter.
 bool is_deterministic(const Nba& a) {
   for (const auto& edges : a.out)
@@ -354,8 +368,16 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
     bool first = true;
     // Direct simulation per order; reverse simulation (the costlier one)
     // once, on the automaton kept.
+    std::vector<Nba> tried;  // degeneralizations already reduced
     for (const auto& o : orders) {
-      Nba c = reduce_ba(degeneralize(t, o), false);
+      Nba d = degeneralize(t, o);
+      // An order giving the same automaton as an earlier one gives the
+      // same reduced automaton, which cannot be strictly smaller.
+      if (std::any_of(tried.begin(), tried.end(),
+                      [&](const Nba& x) { return same_structure(x, d); }))
+        continue;
+      if (orders.size() > 1) tried.push_back(d);
+      Nba c = reduce_ba(d, false);
       if (first || c.num_states() < b.num_states() ||
           (c.num_states() == b.num_states() && c.num_edges() < b.num_edges()))
         b = std::move(c);

@@ -81,6 +81,7 @@ Action register_lint(CLI::App& app, const GlobalOptions& g);
 Action register_run(CLI::App& app, const GlobalOptions& g);
 Action register_sim(CLI::App& app, const GlobalOptions& g);
 Action register_gait_test(CLI::App& app, const GlobalOptions& g);
+Action register_dataset(CLI::App& app, const GlobalOptions& g);
 Action register_report(CLI::App& app, const GlobalOptions& g);
 
 }  // namespace vrpc::cli

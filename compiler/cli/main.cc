@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
       {"sim", "Monte Carlo: run a bundle over randomized variations of a scenario", register_sim},
       {"gait-test", "Try the A1's locomotion alone (MuJoCo, headless)", register_gait_test},
       {"report", "Write an HTML report of a bundle or a run", register_report},
+      {"dataset", "Render labelled images of maps' scenes for training the detector (darknet)",
+       register_dataset},
   };
   std::vector<std::pair<CLI::App*, Action>> actions;
   for (const Sub& s : subs) {

@@ -17,13 +17,35 @@ void add_run_options(CLI::App& app, RunCliOptions& o) {
       ->check(CLI::Range(0, 1000000));
   app.add_option("--time-limit", o.time_limit, "Seconds (default: the scenario's time_limit)");
   app.add_option("--seed", o.seed, "Random seed (default: the scenario's seed)");
+  app.add_option("--camera", o.camera,
+                 "mujoco: rendered (MuJoCo offscreen colour + depth) or simulated (the "
+                 "scenario's ray-cast camera and detector)")
+      ->capture_default_str();
+  app.add_option("--detector", o.detector,
+                 "rendered camera: yolo (the trained detector) or segmentation (perfect boxes)")
+      ->capture_default_str();
+  app.add_option("--detector-model", o.detector_model,
+                 "directory of vrpc-yolo.{cfg,weights,names} (default: the committed model)");
 }
 
-std::unique_ptr<backends::Backend> make_backend(const std::string& name,
+std::unique_ptr<backends::Backend> make_backend(const RunCliOptions& o,
                                                 const backends::Scenario& scenario) {
-  if (name == "kinematic") return std::make_unique<backends::KinematicBackend>(scenario);
-  if (name == "mujoco") return std::make_unique<backends::MujocoScenarioBackend>(scenario);
-  throw std::invalid_argument("unknown backend '" + name + "' (valid: kinematic, mujoco)");
+  if (o.camera != "rendered" && o.camera != "simulated")
+    throw std::invalid_argument("unknown camera '" + o.camera + "' (valid: rendered, simulated)");
+  if (o.detector != "yolo" && o.detector != "segmentation")
+    throw std::invalid_argument("unknown detector '" + o.detector +
+                                "' (valid: yolo, segmentation)");
+  if (o.backend == "kinematic") return std::make_unique<backends::KinematicBackend>(scenario);
+  if (o.backend == "mujoco") {
+    backends::MujocoScenarioOptions mo;
+    mo.camera = o.camera == "rendered" ? backends::CameraSource::kRendered
+                                       : backends::CameraSource::kSimulated;
+    mo.detector = o.detector == "yolo" ? backends::DetectorSource::kYolo
+                                       : backends::DetectorSource::kSegmentation;
+    mo.model_dir = o.detector_model;
+    return std::make_unique<backends::MujocoScenarioBackend>(scenario, mo);
+  }
+  throw std::invalid_argument("unknown backend '" + o.backend + "' (valid: kinematic, mujoco)");
 }
 
 std::optional<RunSetup> make_run_setup(const RunCliOptions& o, const GlobalOptions& g) {
@@ -41,7 +63,7 @@ std::optional<RunSetup> make_run_setup(const RunCliOptions& o, const GlobalOptio
   if (!m) return std::nullopt;
   s.mission = std::make_shared<const executive::MissionModel>(std::move(*m));
   try {
-    s.backend = make_backend(o.backend, s.scenario);
+    s.backend = make_backend(o, s.scenario);
   } catch (const std::exception& e) {
     print_error(e.what());
     return std::nullopt;

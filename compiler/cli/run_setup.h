@@ -23,9 +23,13 @@ struct RunCliOptions {
   int cycles = 1;                     ///< suffix cycles (0: until the time limit)
   double time_limit = -1;             ///< seconds; < 0: the scenario's
   long long seed = -1;                ///< < 0: the scenario's
+  std::string camera = "rendered";    ///< mujoco: rendered | simulated
+  std::string detector = "yolo";      ///< mujoco, rendered camera: yolo | segmentation
+  std::string detector_model;         ///< directory of vrpc-yolo.*; empty: the committed model
 };
 
-/// Registers BUNDLE, --scenario, --backend, --cycles, --time-limit, --seed.
+/// Registers BUNDLE, --scenario, --backend, --cycles, --time-limit, --seed,
+/// --camera, --detector, --detector-model.
 void add_run_options(CLI::App& app, RunCliOptions& o);
 
 /// A ready run.
@@ -41,9 +45,10 @@ struct RunSetup {
 /// backend. Prints diagnostics and returns nullopt on errors.
 std::optional<RunSetup> make_run_setup(const RunCliOptions& o, const GlobalOptions& g);
 
-/// Starts a backend of kind `name` on `scenario`; throws std::invalid_argument
-/// naming the valid backends.
-std::unique_ptr<backends::Backend> make_backend(const std::string& name,
+/// Starts the backend `o.backend` (with o's camera and detector) on
+/// `scenario`; throws std::invalid_argument naming the valid choices, and
+/// std::runtime_error when the detector's model cannot be loaded.
+std::unique_ptr<backends::Backend> make_backend(const RunCliOptions& o,
                                                 const backends::Scenario& scenario);
 
 }  // namespace vrpc::cli

@@ -63,6 +63,10 @@ struct OccupancyGrid {
     if (fx < 0 || fy < 0 || fx >= width || fy >= height) return false;
     return blocked(static_cast<int>(fx), static_cast<int>(fy));
   }
+  /// The blocked cells merged into rectangles (world coordinates): runs of a
+  /// row, extended upward while the next row has the same run. A drawn or
+  /// cleaned map gives few; raw SLAM speckle gives many.
+  std::vector<Box2> blocked_rectangles() const;
 };
 
 /// A named region: a simple polygon whose name is a proposition of the

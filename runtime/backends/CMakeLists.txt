@@ -1,5 +1,14 @@
 # vrpc_backends: the Backend interface, the kinematic mission simulator
-# (scenario files, simulated RGB-D camera and detector), the MuJoCo A1.
+# (scenario files, simulated RGB-D camera and detector), the MuJoCo A1, its
+# camera rendered offscreen with OSMesa (mujoco_camera.cc is the only file
+# with OpenGL headers) and the detector's data set generator
+# (dataset_generator.cc, the only one with OpenCV headers).
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
-vrpc_module(vrpc_backends vrpc_world vrpc_perception vrpc_control vrpc_model yaml-cpp mujoco::mujoco)
+find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
+find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+vrpc_module(vrpc_backends vrpc_world vrpc_perception vrpc_control vrpc_model yaml-cpp mujoco::mujoco
+            ${OSMESA_LIBRARY} opencv_core opencv_imgcodecs)
+target_include_directories(vrpc_backends PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_definitions(
+  vrpc_backends PRIVATE VRPC_DETECTOR_MODEL_DIR="${PROJECT_SOURCE_DIR}/runtime/perception/models")

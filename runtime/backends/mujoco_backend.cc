@@ -17,22 +17,6 @@ double thread_cpu_s() {
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-/// Loads an MJCF text through MuJoCo's virtual file system.
-mjModel* load_model(const std::string& xml) {
-  auto vfs = std::make_unique<mjVFS>();
-  mj_defaultVFS(vfs.get());
-  const char* name = "vrpc_scene.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
-    throw std::runtime_error("MuJoCo: cannot make the in-memory model file");
-  const int i = mj_findFileVFS(vfs.get(), name);
-  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
-  char err[1000] = "";
-  mjModel* m = mj_loadXML(name, vfs.get(), err, sizeof err);
-  mj_deleteVFS(vfs.get());
-  if (!m) throw std::runtime_error(std::string("MuJoCo rejected the scene: ") + err);
-  return m;
-}
-
 }  // namespace
 
 MujocoBackend::MujocoBackend(const world::Map& map, const MujocoOptions& options)
@@ -40,7 +24,7 @@ MujocoBackend::MujocoBackend(const world::Map& map, const MujocoOptions& options
       scene_(build_scene(map, model::A1Description{}, options.scene)),
       controller_(model::A1Description{}, options.controller, options.gait),
       rng_(options.seed) {
-  m_ = load_model(scene_.mjcf);
+  m_ = load_mjcf(scene_.mjcf);
   d_ = mj_makeData(m_);
   trunk_body_ = mj_name2id(m_, mjOBJ_BODY, "trunk");
   // The stance keyframe, moved to the start pose.

@@ -41,7 +41,9 @@ struct BodyState {
   Eigen::Vector3d rpy = Eigen::Vector3d::Zero();  ///< roll, pitch, yaw, rad
   double vx = 0, vy = 0;  ///< velocity in the yaw frame (forward, left), m/s
   double yaw_rate = 0;    ///< rad/s
-  double height = 0;      ///< above the ground under it, m
+  /// Above the ground around it (averaged over ±0.25 m along the heading, so stairs count as
+  /// their ramp), m.
+  double height = 0;
 };
 
 /// The MuJoCo A1 backend.
@@ -80,6 +82,8 @@ class MujocoBackend : public Backend {
   /// MuJoCo's model and data (for tests and recordings).
   const mjModel_* mj_model() const { return m_; }
   const mjData_* mj_data() const { return d_; }
+  /// MuJoCo's data, for moving the scene's mocap bodies (the scenario's objects).
+  mjData_* mj_data_mutable() { return d_; }
 
  private:
   control::RobotState read_state() const;

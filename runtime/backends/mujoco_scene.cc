@@ -3,8 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <cstring>
+#include <memory>
 #include <sstream>
+#include <stdexcept>
 
+#include <mujoco/mujoco.h>
+
+#include "runtime/backends/object_appearance.h"
 #include "runtime/model/mjcf.h"
 
 namespace vrpc::backends {
@@ -75,6 +81,21 @@ MujocoScene build_scene(const world::Map& map, const model::A1Description& desc,
     b.z1 = 1.0;
     scene.boxes.push_back(b);
   }
+  if (map.occupancy) {
+    // Blocked cells as wall boxes, unless the image is raw speckle.
+    const std::vector<world::Box2> rects = map.occupancy->blocked_rectangles();
+    if (rects.size() <= opt.max_grid_boxes) {
+      n = 0;
+      for (const world::Box2& q : rects) {
+        SceneBox b;
+        b.name = "grid_" + std::to_string(n++);
+        b.cx = (q.min.x + q.max.x) / 2, b.cy = (q.min.y + q.max.y) / 2;
+        b.hx = q.width() / 2, b.hy = q.height() / 2;
+        b.z1 = opt.wall_height;
+        scene.boxes.push_back(b);
+      }
+    }
+  }
   std::map<int, double> rise_to;  // level → rise of the flight that reaches it
   n = 0;
   for (const world::TerrainArea& t : map.terrain) {
@@ -135,6 +156,9 @@ MujocoScene build_scene(const world::Map& map, const model::A1Description& desc,
           << "\" contype=\"1\" conaffinity=\"1\" rgba=\""
           << (b.walkable ? "0.6 0.55 0.5 1" : "0.7 0.7 0.75 1") << "\"/>\n";
   }
+  for (const SceneObject& o : opt.objects)
+    geoms << object_body_mjcf(o.name, object_appearance(o.object_class, o.shape, o.colour), 0, 0,
+                              kHiddenObjectZ, kObjectGeomGroup);
   // After the floor plane of the robot's model.
   const std::size_t floor = xml.find("<geom name=\"floor\"");
   const std::size_t eol = xml.find('\n', floor);
@@ -143,8 +167,30 @@ MujocoScene build_scene(const world::Map& map, const model::A1Description& desc,
   const std::size_t ts = xml.find("timestep=\"");
   const std::size_t ts_end = xml.find('"', ts + 10);
   xml.replace(ts + 10, ts_end - ts - 10, num(opt.timestep));
+  // Offscreen rendering (mujoco_camera.h): buffer size and a soft headlight.
+  const std::size_t option_end = xml.find('\n', xml.find("<option "));
+  xml.insert(option_end + 1, "  <visual>\n    <global offwidth=\"" +
+                                 std::to_string(opt.offscreen_width) + "\" offheight=\"" +
+                                 std::to_string(opt.offscreen_height) +
+                                 "\"/>\n    <headlight ambient=\"0.3 0.3 0.3\" diffuse=\"0.4 0.4 "
+                                 "0.4\" specular=\"0 0 0\"/>\n  </visual>\n");
   scene.mjcf = std::move(xml);
   return scene;
+}
+
+mjModel_* load_mjcf(const std::string& xml) {
+  auto vfs = std::make_unique<mjVFS>();
+  mj_defaultVFS(vfs.get());
+  const char* name = "vrpc_scene.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), name, static_cast<int>(xml.size())) != 0)
+    throw std::runtime_error("MuJoCo: cannot make the in-memory model file");
+  const int i = mj_findFileVFS(vfs.get(), name);
+  std::memcpy(vfs->filedata[i], xml.data(), xml.size());
+  char err[1000] = "";
+  mjModel* m = mj_loadXML(name, vfs.get(), err, sizeof err);
+  mj_deleteVFS(vfs.get());
+  if (!m) throw std::runtime_error(std::string("MuJoCo rejected the scene: ") + err);
+  return m;
 }
 
 world::Map test_map(bool stairs, int steps, double step_height) {

@@ -1,13 +1,17 @@
-// The MuJoCo world built from a map: floor, walls and obstacles as boxes, stairs (steps of
-// 8–10 cm) for the map's stairs areas with a landing at the top, raised floors for regions on
-// upper levels, and the A1 of runtime/model standing at the map's start pose.
+// The MuJoCo world built from a map: floor, walls, obstacles and an occupancy image's blocked
+// cells as boxes, stairs (steps of 8–10 cm) for the map's stairs areas with a landing at the
+// top, raised floors for regions on upper levels, the A1 of runtime/model standing at the map's
+// start pose, and the task objects as visual mocap bodies (object_appearance.h).
 #pragma once
 
 #include <string>
 #include <vector>
 
 #include "compiler/world/map.h"
+#include "runtime/backends/scenario.h"
 #include "runtime/model/a1_description.h"
+
+struct mjModel_;
 
 namespace vrpc::backends {
 
@@ -24,12 +28,34 @@ struct SceneBox {
   bool covers(double x, double y) const;
 };
 
+/// A task object drawn in the scene (object_appearance.h): a mocap body the
+/// backend moves, visual only.
+struct SceneObject {
+  std::string name;                                   ///< body name (unique)
+  std::string object_class;                           ///< decides its look
+  Shape shape;                                        ///< its size
+  std::array<std::uint8_t, 3> colour{200, 200, 200};  ///< cans take it
+};
+
+/// Geom group of the drawn task objects (the robot and the static scene are in group 0).
+inline constexpr int kObjectGeomGroup = 3;
+
+/// Depth at which a hidden object body waits, m: below the floor, out of every camera's view.
+inline constexpr double kHiddenObjectZ = -20;
+
 /// Choices for building a scene.
 struct SceneOptions {
   double wall_height = 2.5;       ///< m
   double max_step_height = 0.10;  ///< the stairs get ceil(rise / this) steps, m
   double landing_length = 1.0;    ///< flat top of every flight beyond its area, m
   double timestep = 0.001;        ///< simulator step, s
+  /// An occupancy image's blocked cells become wall boxes when they merge
+  /// into at most this many rectangles (else they are left out).
+  std::size_t max_grid_boxes = 3000;
+  /// Task objects, each a mocap body hidden at kHiddenObjectZ until moved.
+  std::vector<SceneObject> objects;
+  int offscreen_width = 640;   ///< largest offscreen render, pixels
+  int offscreen_height = 480;  ///< largest offscreen render, pixels
 };
 
 /// A built scene: the boxes, the MJCF text (the robot's model with the boxes added to its world)
@@ -52,6 +78,11 @@ struct MujocoScene {
 /// level L > 0 is raised to the summed rise of the flights up to L.
 MujocoScene build_scene(const world::Map& map, const model::A1Description& desc = {},
                         const SceneOptions& options = {});
+
+/// Compiles an MJCF text (e.g. MujocoScene::mjcf) through MuJoCo's virtual file system; the
+/// caller owns the model (mj_deleteModel). Throws std::runtime_error with MuJoCo's message if
+/// it is rejected.
+mjModel_* load_mjcf(const std::string& mjcf);
 
 /// A map for trying locomotion alone: a 40 × 12 m floor, start at the origin facing +x and,
 /// with `stairs`, a flight of `steps` steps of `step_height` (tread 0.30 m) starting 1.5 m ahead

@@ -29,43 +29,13 @@ PrismScene::PrismScene(const world::Map& map, const SolidHeights& heights,
     add_polygon(o.polygon, heights.obstacle(o.name), Surface::kObstacle);
   if (map.occupancy) {
     const world::OccupancyGrid& g = *map.occupancy;
-    // Blocked cells merged into rectangles: runs of a row, extended upward
-    // while the next row has the same run. Few rectangles (drawn or cleaned
-    // maps) become prisms like walls; many (raw SLAM speckle) are walked
-    // cell by cell instead.
-    struct Rect {
-      int c0, c1, r0, r1;
-    };
-    std::vector<Rect> done, open;
-    for (int r = 0; r <= g.height; ++r) {
-      std::vector<Rect> next;
-      int c = 0;
-      while (r < g.height && c < g.width) {
-        if (!g.blocked(c, r)) {
-          ++c;
-          continue;
-        }
-        int c0 = c;
-        while (c < g.width && g.blocked(c, r)) ++c;
-        next.push_back({c0, c, r, r + 1});
-      }
-      for (const Rect& o : open) {
-        bool extended = false;
-        for (Rect& n : next)
-          if (n.c0 == o.c0 && n.c1 == o.c1 && n.r0 == r) {
-            n.r0 = o.r0;
-            extended = true;
-          }
-        if (!extended) done.push_back(o);
-      }
-      open = std::move(next);
-    }
-    if (done.size() <= max_grid_rectangles) {
-      for (const Rect& q : done) {
-        double x0 = g.origin.x + q.c0 * g.resolution, x1 = g.origin.x + q.c1 * g.resolution;
-        double y0 = g.origin.y + q.r0 * g.resolution, y1 = g.origin.y + q.r1 * g.resolution;
-        add_polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}, heights.grid, Surface::kGrid);
-      }
+    // Few rectangles (drawn or cleaned maps) become prisms like walls; many
+    // (raw SLAM speckle) are walked cell by cell instead.
+    const std::vector<world::Box2> rects = g.blocked_rectangles();
+    if (rects.size() <= max_grid_rectangles) {
+      for (const world::Box2& q : rects)
+        add_polygon({q.min, {q.max.x, q.min.y}, q.max, {q.min.x, q.max.y}}, heights.grid,
+                    Surface::kGrid);
     } else {
       has_grid_ = true;
       grid_width_ = g.width;

@@ -49,17 +49,21 @@ inline RayHit first_hit(const std::vector<PrismInterval>& ivs, double inv_k, dou
 
 }  // namespace
 
-SimCamera::SimCamera(const CameraModel& model, const PrismScene& scene)
-    : model_(model), scene_(scene) {
-  intr_.width = model.width;
-  intr_.height = model.height_px;
-  intr_.fx = 0.5 * model.width / std::tan(0.5 * model.hfov_deg * kPi / 180);
-  intr_.fy = intr_.fx;
-  intr_.cx = 0.5 * model.width;
-  intr_.cy = 0.5 * model.height_px;
-  intr_.min_range = model.min_range;
-  intr_.max_range = model.max_range;
+perception::CameraIntrinsics intrinsics_of(const CameraModel& model) {
+  perception::CameraIntrinsics in;
+  in.width = model.width;
+  in.height = model.height_px;
+  in.fx = 0.5 * model.width / std::tan(0.5 * model.hfov_deg * kPi / 180);
+  in.fy = in.fx;
+  in.cx = 0.5 * model.width;
+  in.cy = 0.5 * model.height_px;
+  in.min_range = model.min_range;
+  in.max_range = model.max_range;
+  return in;
 }
+
+SimCamera::SimCamera(const CameraModel& model, const PrismScene& scene)
+    : model_(model), scene_(scene), intr_(intrinsics_of(model)) {}
 
 Eigen::Isometry3d SimCamera::world_from_camera(const world::Pose2& base) const {
   double c = std::cos(base.yaw), s = std::sin(base.yaw);

@@ -40,6 +40,11 @@ struct CameraRender {
   std::vector<TrueView> views;  ///< one per object with projected_pixels > 0, by object index
 };
 
+/// The pinhole intrinsics of a camera model: square pixels, fx = fy =
+/// (width / 2) / tan(hfov / 2), principal point at the image centre, the
+/// model's depth range. Every camera of a scenario (simulated or rendered) uses it.
+perception::CameraIntrinsics intrinsics_of(const CameraModel& model);
+
 /// A pinhole depth camera on the robot's base.
 class SimCamera {
  public:

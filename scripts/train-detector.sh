@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Trains vrpc's object detector from scratch on the CPU and installs it in
+# runtime/perception/models/ (vrpc-yolo.cfg, vrpc-yolo.names, vrpc-yolo.weights):
+#   1. `vrpc dataset` renders labelled images of the project's maps (MuJoCo
+#      scene, OSMesa, boxes from the segmentation render), 15 % held out;
+#   2. Debian's darknet trains the network of vrpc-yolo.cfg (batch 16, no
+#      pretrained weights) for ITERATIONS batches;
+#   3. bench_detector evaluates the weights on the held-out images (mAP@0.5,
+#      latency) through OpenCV dnn, as the runtime loads them.
+# Usage: scripts/train-detector.sh   (environment: IMAGES=5000 ITERATIONS=1400
+#        SEED=1 BUILD=build WORK=$BUILD/detector-train)
+# The data set is fixed by SEED; darknet seeds its own augmentation from the
+# clock, so two trainings give close, not identical, weights. About 2-4 s per
+# iteration on one core (darknet 2018 is single-threaded).
+set -euo pipefail
+ROOT="$(cd "$(dirname "$0")/.." && pwd)"
+BUILD="${BUILD:-$ROOT/build}"
+WORK="${WORK:-$BUILD/detector-train}"
+IMAGES="${IMAGES:-5000}"
+ITERATIONS="${ITERATIONS:-1400}"
+SEED="${SEED:-1}"
+MODELS="$ROOT/runtime/perception/models"
+
+command -v darknet >/dev/null 2>&1 || bash "$ROOT/scripts/install-deps.sh"
+cmake -S "$ROOT" -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
+ninja -C "$BUILD" vrpc bench_detector
+
+mkdir -p "$WORK"
+if [ ! -f "$WORK/data/vrpc.data" ]; then
+  "$BUILD/bin/vrpc" dataset -o "$WORK/data" --images "$IMAGES" --seed "$SEED" \
+    --map "$ROOT/maps/hospital.yaml" --map "$ROOT/maps/hospital_large.yaml" \
+    --map "$ROOT/maps/lab.yaml"
+fi
+
+# The training copy of the cfg: batch 16, the schedule scaled to ITERATIONS.
+S1=$((ITERATIONS * 5 / 7)); S2=$((ITERATIONS * 6 / 7))
+sed -e 's/^batch=1$/batch=16/' -e "s/^max_batches=.*/max_batches=$ITERATIONS/" \
+    -e "s/^steps=.*/steps=$S1,$S2/" "$MODELS/vrpc-yolo.cfg" > "$WORK/vrpc-yolo-train.cfg"
+echo "train-detector: darknet, $ITERATIONS iterations of 16 images (log: $WORK/train.log)"
+(cd "$WORK" && darknet detector train data/vrpc.data vrpc-yolo-train.cfg) > "$WORK/train.log" 2>&1
+cp "$WORK/data/backup/vrpc-yolo-train_final.weights" "$MODELS/vrpc-yolo.weights"
+"$BUILD/bin/bench_detector" --model "$MODELS" --data "$WORK/data/val.txt"
