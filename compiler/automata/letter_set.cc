@@ -1,19 +1,27 @@
 #include "compiler/automata/letter_set.h"
 
 #include <algorithm>
-#include <unordered_set>
 
 namespace vrpc::automata {
 
 std::optional<LetterSpace> LetterSpace::of(const std::vector<bdd>& guards) {
+  std::vector<int> roots;
+  roots.reserve(guards.size());
+  for (const bdd& g : guards) roots.push_back(g.id());
+  return of_roots(roots);
+}
+
+std::optional<LetterSpace> LetterSpace::of_roots(const std::vector<int>& roots) {
   LetterSpace sp;
-  std::unordered_set<int> seen;
-  std::vector<int> stack;
-  for (const bdd& g : guards) stack.push_back(g.id());
+  std::vector<int> seen;  // few nodes: a sorted vector beats a hash set
+  std::vector<int> stack(roots);
   while (!stack.empty()) {
     const int r = stack.back();
     stack.pop_back();
-    if (r <= 1 || !seen.insert(r).second) continue;
+    if (r <= 1) continue;
+    auto pos = std::lower_bound(seen.begin(), seen.end(), r);
+    if (pos != seen.end() && *pos == r) continue;
+    seen.insert(pos, r);
     const int v = ::bdd_var(r);
     if (std::find(sp.vars_.begin(), sp.vars_.end(), v) == sp.vars_.end()) {
       if (sp.vars_.size() == kMaxVars) return std::nullopt;

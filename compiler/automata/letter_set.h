@@ -26,6 +26,8 @@ class LetterSpace {
   /// The space of the variables the guards depend on, or nullopt when they
   /// depend on more than kMaxVars.
   static std::optional<LetterSpace> of(const std::vector<bdd>& guards);
+  /// The same from the root node numbers (bdd::id()) of live BDDs.
+  static std::optional<LetterSpace> of_roots(const std::vector<int>& roots);
 
   /// The letters of `guard` (a BDD over the space's variables).
   LetterSet letters(const bdd& guard);

@@ -32,11 +32,11 @@ std::optional<Simulation> explicit_simulation(const std::vector<std::vector<Tgba
                                               unsigned k, const std::vector<unsigned>& label) {
   const std::size_t n = succ.size();
   // Each round tests every pair of states against every pair of their edges.
-  std::vector<bdd> guards;
+  std::vector<int> guards;
   for (const auto& edges : succ)
-    for (const TgbaEdge& e : edges) guards.push_back(e.guard);
+    for (const TgbaEdge& e : edges) guards.push_back(e.guard.id());
   if (n > 64 || guards.size() > 400) return std::nullopt;
-  std::optional<LetterSpace> space = LetterSpace::of(guards);
+  std::optional<LetterSpace> space = LetterSpace::of_roots(guards);
   if (!space) return std::nullopt;
   const unsigned words = space->words();
   const Marks kmask = k >= 64 ? ~Marks{0} : (Marks{1} << k) - 1;

@@ -145,6 +145,7 @@ Tgba scc_filter(const Tgba& a) {
   for (StateId s = 0; s < a.num_states(); ++s) {
     if (map[s] == UINT32_MAX) continue;
     int c = info.scc_of[s];
+    r.out[map[s]].reserve(a.out[s].size());
     for (const TgbaEdge& e : a.out[s]) {
       if (map[e.dst] == UINT32_MAX) continue;
       Marks m = (accepting[c] && info.scc_of[e.dst] == c) ? e.acc : 0;
