@@ -73,14 +73,15 @@ void weak_colors(const Adj& dadj, const std::vector<std::vector<StateId>>& sets,
   const std::size_t n = dadj.size();
   int ncomp = 0;
   std::vector<int> comp = scc_all(dadj, ncomp);
-  // Product nodes (subset, state of a) inside each component.
-  std::map<std::pair<StateId, StateId>, std::uint32_t> pid;
-  std::vector<std::pair<StateId, StateId>> pnode;
+  // Product nodes (subset, state of a) inside each component; the subsets
+  // are sorted, so node (p, q) is offset[p] plus the rank of q in sets[p].
+  std::vector<std::uint32_t> offset(n + 1, 0);
   for (StateId p = 0; p < n; ++p)
-    for (StateId q : sets[p]) {
-      pid.emplace(std::make_pair(p, q), static_cast<std::uint32_t>(pnode.size()));
-      pnode.emplace_back(p, q);
-    }
+    offset[p + 1] = offset[p] + static_cast<std::uint32_t>(sets[p].size());
+  std::vector<std::pair<StateId, StateId>> pnode;
+  pnode.reserve(offset[n]);
+  for (StateId p = 0; p < n; ++p)
+    for (StateId q : sets[p]) pnode.emplace_back(p, q);
   Adj padj(pnode.size());
   for (std::uint32_t i = 0; i < pnode.size(); ++i) {
     auto [p, q] = pnode[i];
@@ -89,8 +90,10 @@ void weak_colors(const Adj& dadj, const std::vector<std::vector<StateId>>& sets,
       if (comp[dst] != comp[p]) continue;
       for (std::size_t j = 0; j < a.out[q].size(); ++j)
         if (meets(p, k, q, j)) {
-          auto it = pid.find({dst, a.out[q][j].dst});
-          if (it != pid.end()) padj[i].push_back(it->second);
+          const auto& set = sets[dst];
+          auto it = std::lower_bound(set.begin(), set.end(), a.out[q][j].dst);
+          if (it != set.end() && *it == a.out[q][j].dst)
+            padj[i].push_back(offset[dst] + static_cast<std::uint32_t>(it - set.begin()));
         }
     }
   }
