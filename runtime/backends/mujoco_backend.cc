@@ -90,7 +90,15 @@ BodyState MujocoBackend::body() const {
   b.vx = c * s.vel.x() + sn * s.vel.y();
   b.vy = -sn * s.vel.x() + c * s.vel.y();
   b.yaw_rate = s.omega.z();
-  b.height = s.pos.z() - scene_.ground_height(s.pos.x(), s.pos.y());
+  // The ground averaged over ±0.25 m along the heading: a flight of steps counts as its ramp,
+  // so crossing a riser does not drop the height by a step.
+  double g = 0;
+  const int n = 10;
+  for (int i = -n; i <= n; ++i) {
+    const double a = 0.25 * i / n;
+    g += scene_.ground_height(s.pos.x() + a * c, s.pos.y() + a * sn);
+  }
+  b.height = s.pos.z() - g / (2 * n + 1);
   return b;
 }
 

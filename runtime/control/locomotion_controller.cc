@@ -78,6 +78,31 @@ void LocomotionController::set_command(double vx, double vy, double yaw_rate) {
                  std::clamp(yaw_rate, -params_.max_yaw_rate, params_.max_yaw_rate)};
 }
 
+void LocomotionController::update_terrain_pitch(const RobotState& s, const Eigen::Matrix3d& rz,
+                                                double elapsed) {
+  if (params_.terrain_pitch_gain == 0) return;
+  // The ground averaged over ±window along the heading, around the front and the hind pair of
+  // shoulders: a flight of steps seen as its ramp.
+  const Eigen::Vector3d fwd = rz.col(0);
+  const Eigen::Vector3d front = s.pos + rz * (kin_.shoulder(0) + kin_.shoulder(3)) / 2;
+  const Eigen::Vector3d hind = s.pos + rz * (kin_.shoulder(1) + kin_.shoulder(2)) / 2;
+  const double w = params_.terrain_window;
+  const int n = 10;
+  auto mean_ground = [&](const Eigen::Vector3d& c) {
+    double sum = 0;
+    for (int i = -n; i <= n; ++i) {
+      const Eigen::Vector3d p = c + (w * i / n) * fwd;
+      sum += ground_(p.x(), p.y());
+    }
+    return sum / (2 * n + 1);
+  };
+  const double len = std::max(0.1, fwd.dot(front - hind));
+  const double target = std::clamp(
+      -params_.terrain_pitch_gain * std::atan2(mean_ground(front) - mean_ground(hind), len),
+      -params_.max_terrain_pitch, params_.max_terrain_pitch);
+  terrain_pitch_ += std::min(1.0, elapsed / 0.2) * (target - terrain_pitch_);
+}
+
 void LocomotionController::solve_mpc(const RobotState& s, const Eigen::Vector3d& rpy,
                                      const std::array<Eigen::Vector3d, 4>& feet_w) {
   const double dt_mpc =
@@ -94,12 +119,13 @@ void LocomotionController::solve_mpc(const RobotState& s, const Eigen::Vector3d&
   c.vx = cmd_.x();
   c.vy = cmd_.y();
   c.yaw_rate = cmd_.z();
-  c.height = params_.height + com_b_.z();
+  const double slope = std::min(1.0, std::abs(terrain_pitch_) / 0.1);
+  c.height = params_.height + slope * (params_.height_sloped - params_.height) + com_b_.z();
   c.ground = ground_est_;
   c.x_error = pos_des_.x() - s.pos.x();
   c.y_error = pos_des_.y() - s.pos.y();
   c.roll = roll_int_;
-  c.pitch = pitch_int_;
+  c.pitch = terrain_pitch_ + pitch_int_;
   c.yaw_error = std::clamp(std::remainder(yaw_des_ - rpy.z(), 2 * M_PI), -0.3, 0.3);
   const auto table = gait_.contact_table(mpc_.params().horizon, dt_mpc);
   const MpcResult r = mpc_.solve(x0, c, table, feet_w);
@@ -131,7 +157,8 @@ std::array<double, 12> LocomotionController::update(const RobotState& s, double 
   yaw_des_ += cmd_.z() * dt;
   yaw_des_ = rpy.z() + std::clamp(std::remainder(yaw_des_ - rpy.z(), 2 * M_PI), -0.3, 0.3);
   roll_int_ = std::clamp(roll_int_ - params_.tilt_integral * rpy.x() * dt, -0.3, 0.3);
-  pitch_int_ = std::clamp(pitch_int_ - params_.tilt_integral * rpy.y() * dt, -0.3, 0.3);
+  pitch_int_ =
+      std::clamp(pitch_int_ - params_.tilt_integral * (rpy.y() - terrain_pitch_) * dt, -0.3, 0.3);
 
   const Eigen::Matrix3d rz = rot_z(rpy.z());
   const Eigen::Vector3d v_cmd_w = rz * Eigen::Vector3d(cmd_.x(), cmd_.y(), 0);
@@ -165,7 +192,10 @@ std::array<double, 12> LocomotionController::update(const RobotState& s, double 
   bool contacts_changed = first_;
   for (int leg = 0; leg < 4; ++leg) {
     if (c[leg] != prev_contacts_[leg]) contacts_changed = true;
-    if (prev_contacts_[leg] && !c[leg]) swing_start_[leg] = foot_w[leg];
+    if (prev_contacts_[leg] && !c[leg]) {
+      swing_start_[leg] = foot_w[leg];
+      foothold_level_[leg].reset();
+    }
     if (c[leg]) leg_ground_[leg] = foot_w[leg].z() - d.foot_radius;
   }
   double g = 0;
@@ -173,6 +203,9 @@ std::array<double, 12> LocomotionController::update(const RobotState& s, double 
   ground_est_ = first_ ? g : ground_est_ + std::min(1.0, dt / 0.1) * (g - ground_est_);
 
   // Footholds of the swing legs (and of stance legs: where they are).
+  Eigen::Vector2d travel = v_cmd_w.head<2>();
+  travel = travel.norm() > 0.05 ? Eigen::Vector2d(travel.normalized())
+                                : Eigen::Vector2d(rz(0, 0), rz(1, 0));
   for (int leg = 0; leg < 4; ++leg) {
     if (c[leg]) {
       foothold_[leg] = foot_w[leg];
@@ -187,13 +220,22 @@ std::array<double, 12> LocomotionController::update(const RobotState& s, double 
     in.velocity_cmd = v_cmd_w;
     in.stance_duration = gait_.stance_duration();
     in.gain = params_.foothold_gain;
+    in.stride_from_command = std::abs(terrain_pitch_) > 0.05;
     Eigen::Vector3d f = raibert_foothold(in);
-    f.z() = ground_(f.x(), f.y()) + d.foot_radius;
+    if (params_.avoid_edges) {
+      f = foothold_off_edges(f, travel, ground_, params_.edges, foothold_level_[leg]);
+      if (gait_.swing_progress(leg) >= params_.tread_latch && !foothold_level_[leg])
+        foothold_level_[leg] = f.z();
+    } else {
+      f.z() = ground_(f.x(), f.y());
+    }
+    f.z() += d.foot_radius;
     foothold_[leg] = f;
   }
 
   since_mpc_ += dt;
   if (contacts_changed || since_mpc_ >= params_.mpc_period - 1e-9) {
+    update_terrain_pitch(s, rz, since_mpc_);
     solve_mpc(s, rpy, foothold_);
     since_mpc_ = 0;
   }

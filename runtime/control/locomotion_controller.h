@@ -6,12 +6,14 @@
 #include <Eigen/Core>
 #include <array>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "runtime/control/gait_schedule.h"
 #include "runtime/control/leg_kinematics.h"
 #include "runtime/control/srb_mpc.h"
 #include "runtime/control/swing_trajectory.h"
+#include "runtime/control/terrain_foothold.h"
 #include "runtime/model/a1_description.h"
 
 namespace vrpc::control {
@@ -41,6 +43,21 @@ struct ControllerParams {
   double max_yaw_rate = 1.2;        ///< |yaw rate| limit, rad/s
   double max_vx_walk = 0.3;         ///< |vx| limit in the walk gait (and before switching to it)
   double foothold_gain = 0.08;      ///< Raibert velocity feedback, s
+  /// Footholds moved off step edges along the direction of travel (`foothold_off_edges`); the
+  /// choice of tread is kept from `tread_latch` of a swing on.
+  bool avoid_edges = true;
+  double tread_latch = 0.25;  ///< swing progress from which the foothold's tread is kept
+  EdgeMargins edges;          ///< margins of footholds from step edges
+  /// Body pitch follows the terrain: the pitch reference is this fraction of the slope of the
+  /// ground from the hind to the front shoulders, so on stairs front and
+  /// hind legs keep similar lengths (the ground averaged over `terrain_window` around each
+  /// pair of shoulders). 0 keeps the body level.
+  double terrain_pitch_gain = 0.8;
+  /// Trunk height on sloped terrain (stairs), m: reached when the terrain pitch is 0.1 rad or
+  /// more (linearly from `height` on level ground). Longer legs keep the calves off the nosings.
+  double height_sloped = 0.30;
+  double max_terrain_pitch = 0.35;  ///< clamp of that reference, rad
+  double terrain_window = 0.2;      ///< the ground is averaged over ± this along the heading, m
   /// Integral gain on roll and pitch, 1/s: the MPC's roll/pitch reference moves against a
   /// lasting error (moments the rigid-body model does not see, e.g. leg dynamics).
   double tilt_integral = 1.0;
@@ -91,10 +108,16 @@ class LocomotionController {
   double desired_yaw() const { return yaw_des_; }
   /// The estimated ground height under the robot (mean of the feet's), m.
   double ground_estimate() const { return ground_est_; }
+  /// Each leg's foothold (world, foot centre): where a swing foot is going, where a stance foot
+  /// stands.
+  const std::array<Eigen::Vector3d, 4>& footholds() const { return foothold_; }
+  /// The body pitch the controller aims at for the terrain (nose up < 0), rad.
+  double terrain_pitch() const { return terrain_pitch_; }
   /// The MPC parameters in use (mass and inertia from the model).
   const MpcParams& mpc_params() const { return mpc_.params(); }
 
  private:
+  void update_terrain_pitch(const RobotState& s, const Eigen::Matrix3d& rz, double elapsed);
   void solve_mpc(const RobotState& s, const Eigen::Vector3d& rpy,
                  const std::array<Eigen::Vector3d, 4>& feet_w);
 
@@ -109,13 +132,15 @@ class LocomotionController {
   double yaw_des_ = 0;
   Eigen::Vector2d pos_des_ = Eigen::Vector2d::Zero();  // integrated velocity command, world xy
   double roll_int_ = 0, pitch_int_ = 0;                // integral terms of the tilt reference, rad
+  double terrain_pitch_ = 0;                           // pitch of the terrain under the feet, rad
   bool yaw_init_ = false;
   double ground_est_ = 0;
   std::array<double, 4> leg_ground_{};
   Contacts prev_contacts_{true, true, true, true};
   std::array<Eigen::Vector3d, 4> swing_start_;
   std::array<Eigen::Vector3d, 4> foothold_;
-  std::array<Eigen::Vector3d, 4> force_;  // MPC forces on the robot, world
+  std::array<std::optional<double>, 4> foothold_level_;  // tread height kept for this swing
+  std::array<Eigen::Vector3d, 4> force_;                 // MPC forces on the robot, world
   double since_mpc_ = 1e9;
   bool first_ = true;
   ControllerStats stats_;

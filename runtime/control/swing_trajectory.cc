@@ -31,8 +31,8 @@ Eigen::Vector3d SwingTrajectory::velocity(double s) const {
 }
 
 Eigen::Vector3d raibert_foothold(const FootholdInput& in) {
-  Eigen::Vector3d off =
-      in.velocity * in.stance_duration / 2 + in.gain * (in.velocity - in.velocity_cmd);
+  const Eigen::Vector3d& stride = in.stride_from_command ? in.velocity_cmd : in.velocity;
+  Eigen::Vector3d off = stride * in.stance_duration / 2 + in.gain * (in.velocity - in.velocity_cmd);
   off.z() = 0;
   const double n = off.norm();
   if (n > in.max_step) off *= in.max_step / n;

@@ -29,10 +29,14 @@ struct FootholdInput {
   double stance_duration = 0.3;           ///< s
   double gain = 0.03;                     ///< k of the velocity feedback term, s
   double max_step = 0.18;                 ///< clamp of the offset from the shoulder, m
+  /// The stride term uses the commanded velocity instead of the measured one (on stairs: a
+  /// robot slowed by a step still reaches forward instead of stepping in place).
+  bool stride_from_command = false;
 };
 
 /// Raibert's rule: the shoulder at touchdown + v·T_stance/2 + k·(v − v_cmd), horizontal only
-/// (z of the result is the shoulder's; callers put it on the ground).
+/// (z of the result is the shoulder's; callers put it on the ground); with `stride_from_command`
+/// the stride term is v_cmd·T_stance/2.
 Eigen::Vector3d raibert_foothold(const FootholdInput& in);
 
 }  // namespace vrpc::control

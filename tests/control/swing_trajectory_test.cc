@@ -38,5 +38,17 @@ TEST(RaibertFoothold, StepsAheadWithSpeedAndCorrectsLag) {
               1e-12);
 }
 
+TEST(RaibertFoothold, StrideFromCommandReachesForwardWhenSlowed) {
+  FootholdInput in;
+  in.shoulder_at_touchdown = {0, 0, 0.3};
+  in.velocity = {0, 0, 0};  // stalled on a step
+  in.velocity_cmd = {0.3, 0, 0};
+  in.stance_duration = 0.9;
+  in.gain = 0.08;
+  EXPECT_NEAR(raibert_foothold(in).x(), -0.024, 1e-12);
+  in.stride_from_command = true;
+  EXPECT_NEAR(raibert_foothold(in).x(), 0.135 - 0.024, 1e-12);
+}
+
 }  // namespace
 }  // namespace vrpc::control
