@@ -3,9 +3,12 @@
 // real time on one core, trot tracks 0.5 m/s with < 10% error, walk climbs stairs, gait switches
 // without a fall, no falls over 20 seeds with small pushes. Prints a Markdown table.
 //
-//   bench_locomotion [--quick | --hospital [SPEED]]
+//   bench_locomotion [--quick | --hospital [SPEED [--trace]]]
 //   (--quick: 5 push seeds instead of 20, a shorter trot run; --hospital: only the large
-//   hospital's flight)
+//   hospital's flight from 0.7 m before it; --trace: a line every 0.1 s of the trunk, the feet
+//   and their footholds, and the legs' links touching the scene)
+#include <mujoco/mujoco.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -80,34 +83,70 @@ const char* ok(bool b) {
 
 }  // namespace
 
-/// Walk up the large hospital's flight (rise 1.5 m: 15 steps of 10 cm, tread 0.4 m) from its foot.
-Run hospital_flight(double speed) {
+/// One line of a trace every 0.1 s: time, trunk along the flight (y), height above the ground,
+/// pitch, vx and the command, and per foot its y, its height above the ground under it and
+/// whether it is in stance; then the robot's non-foot geoms touching the world.
+void trace_line(const MujocoBackend& sim, double t) {
+  if (std::fmod(t + 1e-6, 0.1) > 0.02) return;
+  const auto b = sim.body();
+  std::printf("%5.2f y %6.3f h %5.3f r %+5.2f p %+5.2f/%+5.2f vx %5.3f cmd %4.2f |", t, b.pos.y(),
+              b.height, b.rpy.x(), b.rpy.y(), sim.controller().terrain_pitch(), b.vx,
+              sim.controller().command().x());
+  const mjModel* m = sim.mj_model();
+  const mjData* d = sim.mj_data();
+  const char* legs[4] = {"LF", "LH", "RH", "RF"};
+  for (int leg = 0; leg < 4; ++leg) {
+    const int site = mj_name2id(m, mjOBJ_SITE, (std::string(legs[leg]) + "_foot").c_str());
+    const double* x = d->site_xpos + 3 * site;
+    const bool st = sim.controller().schedule().in_stance(leg);
+    std::printf(" %s %6.3f %+5.3f %c", legs[leg], x[1],
+                x[2] - sim.scene().ground_height(x[0], x[1]), st ? 'S' : '.');
+    if (!st) std::printf("→%.3f", sim.controller().footholds()[leg].y());
+  }
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    for (int g : {c.geom1, c.geom2}) {
+      const int body = m->geom_bodyid[g];
+      const char* name = mj_id2name(m, mjOBJ_BODY, body);
+      if (body > 0 && m->geom_type[g] != mjGEOM_SPHERE && name)
+        std::printf(" [%s @y %.3f z %.3f]", name, c.pos[1], c.pos[2]);
+    }
+  }
+  std::printf("\n");
+}
+
+/// Walk up the large hospital's flight (rise 1.5 m: 15 steps of 10 cm, tread 0.4 m) from `before`
+/// metres before its first step.
+Run hospital_flight(double speed, double before = 0.7, bool trace = false) {
   const auto parse = vrpc::world::load_map_file(VRPC_SOURCE_DIR "/maps/hospital_large.yaml");
   if (!parse.map) {
     std::fprintf(stderr, "bench_locomotion: cannot load maps/hospital_large.yaml\n");
     return {};
   }
   vrpc::world::Map m = *parse.map;
-  m.robot.start = {21.5, 2.3, M_PI / 2};  // 0.7 m before the first step, facing up the flight
+  m.robot.start = {21.5, 3.0 - before, M_PI / 2};  // facing up the flight
   MujocoOptions o;
   o.gait = GaitKind::kWalk;
   MujocoBackend sim(m, o);
   sim.command({speed, 0, 0});
-  return run(sim, 40, [](double) {});
+  if (!trace) return run(sim, 40, [](double) {});
+  return run(sim, 40, [&](double t) { trace_line(sim, t); });
 }
 
-void print_hospital(const Run& h, double speed) {
+void print_hospital(const Run& h, double speed, double before) {
+  char fell[64] = "";
+  if (h.fell) std::snprintf(fell, sizeof fell, ", fell at %.1f s", h.fell_at);
   std::printf(
-      "| walk %.2f m/s up the large hospital's flight (15 × 10 cm, tread 0.4 m) in 40 s | "
-      "%.2f m of 1.50 m%s | all | %s |\n",
-      speed, h.climbed, h.fell ? (" (fell at " + std::to_string(h.fell_at) + " s)").c_str() : "",
-      ok(!h.fell && h.climbed >= 1.5 - 1e-6));
+      "| walk %.2f m/s up the large hospital's flight (15 × 10 cm, tread 0.4 m) from %.1f m "
+      "before it, 40 s | %.2f m of 1.50 m%s, vx %.3f m/s | all | %s |\n",
+      speed, before, h.climbed, fell, h.vx_mean, ok(!h.fell && h.climbed >= 1.5 - 1e-6));
 }
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "--hospital") == 0) {
     const double v = argc > 2 ? std::atof(argv[2]) : 0.3;
-    print_hospital(hospital_flight(v), v);
+    const bool trace = argc > 3 && std::strcmp(argv[3], "--trace") == 0;
+    print_hospital(hospital_flight(v, 0.7, trace), v, 0.7);
     return 0;
   }
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
@@ -151,7 +190,12 @@ int main(int argc, char** argv) {
     if (!r.fell) push_vx_err_max = std::max(push_vx_err_max, std::abs(r.vx_mean - 0.5) / 0.5);
   }
 
-  const Run h = hospital_flight(0.3);
+  // 5. The large hospital's flight at the walk's top speed from three starting points (the
+  // footholds fall differently on the treads), and at 0.2 m/s.
+  const double befores[] = {0.5, 0.7, 1.0};
+  std::vector<Run> flights;
+  for (double b : befores) flights.push_back(hospital_flight(0.3, b));
+  const Run slow = hospital_flight(0.2, 0.7);
 
   std::printf("| measure | value | target | met |\n|---|---|---|---|\n");
   std::printf("| MPC solve CPU time, trot (median / p99 / max) | %.1f / %.1f / %.1f ms | — | — |\n",
@@ -178,6 +222,7 @@ int main(int argc, char** argv) {
       "%s |\n",
       falls, seeds, ok(falls == 0));
   std::printf("| worst vx error among pushed runs | %.1f%% | — | — |\n", 100 * push_vx_err_max);
-  print_hospital(h, 0.3);
+  for (int i = 0; i < 3; ++i) print_hospital(flights[i], 0.3, befores[i]);
+  print_hospital(slow, 0.2, 0.7);
   return 0;
 }
