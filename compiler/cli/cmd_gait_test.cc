@@ -7,8 +7,13 @@
 #include <string>
 #include <vector>
 
+#include <filesystem>
+#include <memory>
+
 #include "compiler/cli/cli.h"
+#include "runtime/backends/image_io.h"
 #include "runtime/backends/mujoco_backend.h"
+#include "runtime/backends/mujoco_camera.h"
 
 namespace vrpc::cli {
 namespace {
@@ -23,7 +28,26 @@ struct GaitTestOptions {
   double push = 0;
   unsigned seed = 1;
   bool trace = false;
+  std::string record;     // directory of PNG frames; empty: none
+  double record_fps = 25;  // frames per simulated second
 };
+
+/// A chase camera 1.6 m behind and 0.8 m above the trunk, looking at it.
+Eigen::Isometry3d chase_camera(const backends::BodyState& b) {
+  const double yaw = b.rpy.z();
+  const Eigen::Vector3d target = b.pos;
+  const Eigen::Vector3d eye = target + Eigen::Vector3d(-1.6 * std::cos(yaw) + 0.6 * std::sin(yaw),
+                                                       -1.6 * std::sin(yaw) - 0.6 * std::cos(yaw),
+                                                       0.8);
+  const Eigen::Vector3d z = (target - eye).normalized();
+  const Eigen::Vector3d x = z.cross(Eigen::Vector3d::UnitZ()).normalized();
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear().col(0) = x;
+  pose.linear().col(1) = z.cross(x);
+  pose.linear().col(2) = z;
+  pose.translation() = eye;
+  return pose;
+}
 
 std::optional<control::GaitKind> parse_gait(const std::string& s) {
   if (s == "trot") return control::GaitKind::kTrot;
@@ -60,6 +84,10 @@ int run_gait_test(const GaitTestOptions& o) {
     print_error("bad --switch-at " + std::to_string(o.switch_at) + " (valid: 0 <= T < duration)");
     return kError;
   }
+  if (!o.record.empty() && !(o.record_fps > 0 && o.record_fps <= 100)) {
+    print_error("bad --record-fps " + std::to_string(o.record_fps) + " (valid: 0 < F <= 100)");
+    return kError;
+  }
   if (o.push < 0) {
     print_error("bad push " + std::to_string(o.push) + " (valid: >= 0 N)");
     return kError;
@@ -71,6 +99,29 @@ int run_gait_test(const GaitTestOptions& o) {
   mo.seed = o.seed;
   backends::MujocoBackend sim(backends::test_map(stairs), mo);
   sim.command({o.speed, 0, o.yaw_rate});
+  // Frames for a video: the robot seen from behind, rendered offscreen (OSMesa).
+  std::unique_ptr<backends::MujocoCamera> recorder;
+  long recorded = 0;
+  if (!o.record.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.record, ec);
+    if (ec) {
+      print_error("cannot create '" + o.record + "': " + ec.message());
+      return kError;
+    }
+    perception::CameraIntrinsics in;
+    in.width = 640, in.height = 480, in.fx = in.fy = 554, in.cx = 320, in.cy = 240;
+    in.max_range = 50;
+    recorder = std::make_unique<backends::MujocoCamera>(sim.mj_model(), in);
+  }
+  auto record_frame = [&] {
+    if (!recorder || sim.time() + 1e-9 < recorded / o.record_fps) return;
+    const backends::MujocoRender r = recorder->render(sim.mj_data(), chase_camera(sim.body()));
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%05ld.png", recorded++);
+    backends::write_png((std::filesystem::path(o.record) / name).string(), r.frame.rgb, 640, 480);
+  };
+  record_frame();
 
   const double frame = 0.02;
   const double settle = std::min(2.0, o.duration / 2);  // ramp-up excluded from the errors
@@ -87,6 +138,12 @@ int run_gait_test(const GaitTestOptions& o) {
       switched = true;
     }
     st = sim.step(frame);
+    try {
+      record_frame();
+    } catch (const std::exception& e) {
+      print_error(e.what());
+      return kError;
+    }
     if (st == backends::StepStatus::kFallen) break;
     const backends::BodyState b = sim.body();
     if (o.trace && std::lround(sim.time() / frame) % 5 == 0)
@@ -142,6 +199,9 @@ int run_gait_test(const GaitTestOptions& o) {
   std::printf("  travelled: %.2f m forward, climbed %.2f m; gait now %s, %d switch(es)\n",
               b.pos.x(), sim.scene().ground_height(b.pos.x(), b.pos.y()) - sim.scene().start_ground,
               control::to_string(sim.gait()).c_str(), stats.gait_switches);
+  if (recorder)
+    std::printf("  recorded: %ld frames (%.0f a second) in %s\n", recorded, o.record_fps,
+                o.record.c_str());
   if (st == backends::StepStatus::kFallen) {
     std::printf("  result: FELL at t = %.2f s\n", sim.time());
     return kNegative;
@@ -164,6 +224,9 @@ Action register_gait_test(CLI::App& app, const GlobalOptions&) {
   sub->add_option("--push", opts->push, "random horizontal pushes of this force, N (default 0)");
   sub->add_option("--seed", opts->seed, "seed of the pushes (default 1)");
   sub->add_flag("--trace", opts->trace, "print the trunk's state every 0.1 s");
+  sub->add_option("--record", opts->record,
+                  "write PNG frames (640x480, chase camera) to this directory, for a video");
+  sub->add_option("--record-fps", opts->record_fps, "frames per simulated second (default 25)");
   return [opts] { return run_gait_test(*opts); };
 }
 

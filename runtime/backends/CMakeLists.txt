@@ -1,8 +1,8 @@
 # vrpc_backends: the Backend interface, the kinematic mission simulator
 # (scenario files, simulated RGB-D camera and detector), the MuJoCo A1, its
 # camera rendered offscreen with OSMesa (mujoco_camera.cc is the only file
-# with OpenGL headers) and the detector's data set generator
-# (dataset_generator.cc, the only one with OpenCV headers).
+# with OpenGL headers), the detector's data set generator and PNG writing
+# (image_io.cc, the only one with OpenCV headers).
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)

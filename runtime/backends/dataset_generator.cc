@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <opencv2/imgcodecs.hpp>
 #include <random>
 #include <stdexcept>
 
+#include "runtime/backends/image_io.h"
 #include "runtime/backends/mujoco_camera.h"
 #include "runtime/backends/mujoco_scene.h"
 
@@ -262,13 +262,7 @@ DatasetSummary generate_dataset(const std::vector<world::Map>& maps, const std::
     char name[32];
     std::snprintf(name, sizeof name, "%06d", i);
     const fs::path img = root / (val ? "val" : "train") / (std::string(name) + ".png");
-    cv::Mat bgr(h, w, CV_8UC3);
-    for (int v = 0; v < h; ++v)
-      for (int u = 0; u < w; ++u) {
-        const std::uint8_t* px = &r.frame.rgb[(static_cast<std::size_t>(v) * w + u) * 3];
-        bgr.at<cv::Vec3b>(v, u) = cv::Vec3b(px[2], px[1], px[0]);
-      }
-    if (!cv::imwrite(img.string(), bgr)) throw std::runtime_error("cannot write " + img.string());
+    write_png(img.string(), r.frame.rgb, w, h);
     std::string labels;
     for (const LabelledBox& b : boxes) {
       char line[128];
