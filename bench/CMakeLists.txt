@@ -29,4 +29,4 @@ target_compile_definitions(bench_locomotion PRIVATE VRPC_SOURCE_DIR="${PROJECT_S
 # AP, mAP@IoU and latency per frame (see bench/bench_detector.cc).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn)
 add_executable(bench_detector bench_detector.cc)
-target_link_libraries(bench_detector PRIVATE vrpc_perception opencv_core opencv_imgproc opencv_imgcodecs)
+target_link_libraries(bench_detector PRIVATE vrpc_perception)

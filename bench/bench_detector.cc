@@ -18,15 +18,13 @@
 #include <ctime>
 #include <exception>
 #include <map>
-#include <opencv2/core.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "runtime/perception/darknet_labels.h"
 #include "runtime/perception/detection_eval.h"
+#include "runtime/perception/image_file.h"
 #include "runtime/perception/yolo_detector.h"
 
 using namespace vrpc::perception;
@@ -60,25 +58,6 @@ double number(const char* option, const char* value, double lo, double hi) {
     throw std::invalid_argument(std::string(option) + " " + value + ": expected a number in [" +
                                 std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return v;
-}
-
-/// An image as row-major RGB.
-struct RgbImage {
-  std::vector<std::uint8_t> rgb;
-  int width = 0;
-  int height = 0;
-};
-
-RgbImage load_rgb(const std::string& path) {
-  const cv::Mat bgr = cv::imread(path, cv::IMREAD_COLOR);
-  if (bgr.empty()) throw std::runtime_error(path + ": cannot read the image (PNG or PPM expected)");
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
-  RgbImage out;
-  out.width = rgb.cols;
-  out.height = rgb.rows;
-  out.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);  // cvtColor output is continuous
-  return out;
 }
 
 int usage() {
@@ -133,7 +112,7 @@ int main(int argc, char** argv) {
     std::vector<double> wall, cpu, pre, fwd, dec;
     std::map<std::string, int> sizes;  // "WxH" -> frames
     for (std::size_t i = 0; i < images.size(); ++i) {
-      const RgbImage img = load_rgb(images[i]);
+      const RgbImage img = read_rgb_image(images[i]);
       for (const DarknetLabel& l :
            read_darknet_labels(label_path_for(images[i]), static_cast<int>(names.size())))
         eval[i].ground_truth.push_back(to_pixel_box(l, names, img.width, img.height));

@@ -11,9 +11,9 @@
 #include <memory>
 
 #include "compiler/cli/cli.h"
-#include "runtime/backends/image_io.h"
 #include "runtime/backends/mujoco_backend.h"
 #include "runtime/backends/mujoco_camera.h"
+#include "runtime/perception/image_file.h"
 
 namespace vrpc::cli {
 namespace {
@@ -119,7 +119,7 @@ int run_gait_test(const GaitTestOptions& o) {
     const backends::MujocoRender r = recorder->render(sim.mj_data(), chase_camera(sim.body()));
     char name[32];
     std::snprintf(name, sizeof name, "frame_%05ld.png", recorded++);
-    backends::write_png((std::filesystem::path(o.record) / name).string(), r.frame.rgb, 640, 480);
+    perception::write_png((std::filesystem::path(o.record) / name).string(), r.frame.rgb, 640, 480);
   };
   record_frame();
 

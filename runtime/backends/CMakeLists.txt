@@ -1,14 +1,11 @@
 # vrpc_backends: the Backend interface, the kinematic mission simulator
 # (scenario files, simulated RGB-D camera and detector), the MuJoCo A1, its
 # camera rendered offscreen with OSMesa (mujoco_camera.cc is the only file
-# with OpenGL headers), the detector's data set generator and PNG writing
-# (image_io.cc, the only one with OpenCV headers).
+# with OpenGL headers) and the detector's data set generator.
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
-find_package(OpenCV REQUIRED COMPONENTS core imgcodecs)
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 vrpc_module(vrpc_backends vrpc_world vrpc_perception vrpc_control vrpc_model yaml-cpp mujoco::mujoco
-            ${OSMESA_LIBRARY} opencv_core opencv_imgcodecs)
-target_include_directories(vrpc_backends PRIVATE ${OpenCV_INCLUDE_DIRS})
+            ${OSMESA_LIBRARY})
 target_compile_definitions(
   vrpc_backends PRIVATE VRPC_DETECTOR_MODEL_DIR="${PROJECT_SOURCE_DIR}/runtime/perception/models")

@@ -11,9 +11,9 @@
 #include <random>
 #include <stdexcept>
 
-#include "runtime/backends/image_io.h"
 #include "runtime/backends/mujoco_camera.h"
 #include "runtime/backends/mujoco_scene.h"
+#include "runtime/perception/image_file.h"
 
 namespace vrpc::backends {
 namespace fs = std::filesystem;
@@ -262,7 +262,7 @@ DatasetSummary generate_dataset(const std::vector<world::Map>& maps, const std::
     char name[32];
     std::snprintf(name, sizeof name, "%06d", i);
     const fs::path img = root / (val ? "val" : "train") / (std::string(name) + ".png");
-    write_png(img.string(), r.frame.rgb, w, h);
+    perception::write_png(img.string(), r.frame.rgb, w, h);
     std::string labels;
     for (const LabelledBox& b : boxes) {
       char line[128];

@@ -10,7 +10,8 @@ get_target_property(_type vrpc_perception TYPE)
 if(_type STREQUAL "STATIC_LIBRARY")
   target_include_directories(vrpc_perception PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(vrpc_perception PRIVATE ${PCL_DEFINITIONS})
-  # Only yolo_detector.cc includes OpenCV; users link it (LINK_ONLY) but do
+  # Only yolo_detector.cc and image_file.cc include OpenCV; users link it (LINK_ONLY) but do
   # not see its headers.
-  target_link_libraries(vrpc_perception PRIVATE opencv_core opencv_imgproc opencv_dnn)
+  target_link_libraries(vrpc_perception PRIVATE opencv_core opencv_imgproc opencv_imgcodecs
+                        opencv_dnn)
 endif()

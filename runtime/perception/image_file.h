@@ -1,0 +1,29 @@
+// Images on disk as row-major RGB (the layout of perception::Frame::rgb):
+// reading PNG/PPM/JPEG and writing PNG, through OpenCV's imgcodecs (the
+// headers stay in image_file.cc).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vrpc::perception {
+
+/// A row-major RGB image.
+struct RgbImage {
+  std::vector<std::uint8_t> rgb;  ///< width × height × 3
+  int width = 0;                  ///< pixels
+  int height = 0;                 ///< pixels
+};
+
+/// Reads an image file (PNG, PPM, JPEG...). Throws std::runtime_error naming
+/// the path when it cannot be read.
+RgbImage read_rgb_image(const std::string& path);
+
+/// Writes `rgb` (width × height × 3) to `path` as PNG. Throws
+/// std::invalid_argument for a buffer of the wrong size and
+/// std::runtime_error naming the path when it cannot be written.
+void write_png(const std::string& path, const std::vector<std::uint8_t>& rgb, int width,
+               int height);
+
+}  // namespace vrpc::perception
