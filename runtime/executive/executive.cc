@@ -722,8 +722,11 @@ struct Executive::Impl {
     if (std::abs(e) > 0.9) v = 0;
     v = std::min(v, 0.5 + 0.6 * (d - stop));  // slow down near the goal
     cmd.vx = std::max(0.0, v);
-    // Progress watch.
-    if (d < best_goal_dist - 0.2) best_goal_dist = d, last_progress = now();
+    // Progress watch, on the length of the path still to go (a route may lead away from its
+    // target for a while, e.g. along a corridor to the stairs).
+    double remaining = path.size() > 1 ? world::distance(x, path[1]) : d;
+    for (std::size_t i = 2; i < path.size(); ++i) remaining += world::distance(path[i - 1], path[i]);
+    if (remaining < best_goal_dist - 0.2) best_goal_dist = remaining, last_progress = now();
     return cmd;
   }
 
