@@ -4,11 +4,13 @@
 #   1. `vrpc dataset` renders labelled images of the project's maps (MuJoCo
 #      scene, OSMesa, boxes from the segmentation render), 15 % held out;
 #   2. Debian's darknet trains the network of vrpc-yolo.cfg (batch 16, no
-#      pretrained weights) for ITERATIONS batches;
+#      pretrained weights) for ITERATIONS batches (learning rate 0.002, /10 at
+#      5/7 and 6/7 of them), then restarts the same schedule from those weights
+#      up to RESTART_TO batches (docs/VISION.md);
 #   3. bench_detector evaluates the weights on the held-out images (mAP@0.5,
 #      latency) through OpenCV dnn, as the runtime loads them.
 # Usage: scripts/train-detector.sh   (environment: IMAGES=5000 ITERATIONS=1400
-#        SEED=1 BUILD=build WORK=$BUILD/detector-train)
+#        RESTART_TO=2500 SEED=1 BUILD=build WORK=$BUILD/detector-train)
 # The data set is fixed by SEED; darknet seeds its own augmentation from the
 # clock, so two trainings give close, not identical, weights. About 2-4 s per
 # iteration on one core (darknet 2018 is single-threaded).
@@ -18,6 +20,7 @@ BUILD="${BUILD:-$ROOT/build}"
 WORK="${WORK:-$BUILD/detector-train}"
 IMAGES="${IMAGES:-5000}"
 ITERATIONS="${ITERATIONS:-1400}"
+RESTART_TO="${RESTART_TO:-2500}"
 SEED="${SEED:-1}"
 MODELS="$ROOT/runtime/perception/models"
 
@@ -38,5 +41,14 @@ sed -e 's/^batch=1$/batch=16/' -e "s/^max_batches=.*/max_batches=$ITERATIONS/" \
     -e "s/^steps=.*/steps=$S1,$S2/" "$MODELS/vrpc-yolo.cfg" > "$WORK/vrpc-yolo-train.cfg"
 echo "train-detector: darknet, $ITERATIONS iterations of 16 images (log: $WORK/train.log)"
 (cd "$WORK" && darknet detector train data/vrpc.data vrpc-yolo-train.cfg) > "$WORK/train.log" 2>&1
-cp "$WORK/data/backup/vrpc-yolo-train_final.weights" "$MODELS/vrpc-yolo.weights"
-"$BUILD/bin/bench_detector" --model "$MODELS" --data "$WORK/data/val.txt"
+cp "$WORK/data/backup/vrpc-yolo-train_final.weights" "$WORK/phase1_final.weights"
+
+# The warm restart: the same learning rate again from the phase-1 weights.
+L=$((RESTART_TO - ITERATIONS)); S3=$((ITERATIONS + L * 15 / 22)); S4=$((ITERATIONS + L * 19 / 22))
+sed -e "s/^max_batches=.*/max_batches=$RESTART_TO/" -e "s/^steps=.*/steps=$S3,$S4/" \
+    "$WORK/vrpc-yolo-train.cfg" > "$WORK/vrpc-yolo-train2.cfg"
+echo "train-detector: restart to $RESTART_TO iterations (log: $WORK/train2.log)"
+(cd "$WORK" && darknet detector train data/vrpc.data vrpc-yolo-train2.cfg phase1_final.weights) \
+  > "$WORK/train2.log" 2>&1
+cp "$WORK/data/backup/vrpc-yolo-train2_final.weights" "$MODELS/vrpc-yolo.weights"
+"$BUILD/bin/bench_detector" --model "$MODELS" --data "$WORK/data/val.txt" --conf 0.005
