@@ -5,6 +5,7 @@
 
 #include "compiler/cli/cli.h"
 #include "compiler/cli/run_setup.h"
+#include "runtime/backends/mujoco_scenario_backend.h"
 #include "runtime/executive/executive.h"
 
 namespace vrpc::cli {
@@ -31,6 +32,11 @@ int run_run(const RunCliOptions& o, const GlobalOptions& g) {
             << " s, path " << out.path_length << " m, " << out.transitions << " NBA transitions, "
             << out.accepting_visits << " accepting visits, " << out.cycles << " cycle(s), "
             << out.rebinds << " rebinding(s)";
+  if (const auto* mj = dynamic_cast<const backends::MujocoScenarioBackend*>(setup->backend.get());
+      mj && mj->frames() > 0)
+    std::cout << "\n  camera: " << mj->frames() << " rendered frames, " << std::setprecision(1)
+              << 1000 * mj->render_seconds() << " ms a render, " << 1000 * mj->detect_seconds()
+              << " ms a detection (" << o.detector << ")";
   if (!o.log.empty()) std::cout << "\n  log: " << o.log;
   std::cout << '\n';
   return out.kind == executive::OutcomeKind::kCompleted ? kOk : kNegative;

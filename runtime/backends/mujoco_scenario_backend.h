@@ -80,6 +80,8 @@ class MujocoScenarioBackend : public Backend {
   Eigen::Isometry3d camera_pose() const;
   /// Renders the head camera now, with the segmentation (for tests and recordings).
   MujocoRender render_now(bool segmentation);
+  /// Frames rendered so far (0 with the simulated camera).
+  long frames() const { return frames_; }
   /// Mean seconds per rendered frame and per detector call so far.
   double render_seconds() const { return frames_ ? render_s_ / frames_ : 0; }
   double detect_seconds() const { return frames_ ? detect_s_ / frames_ : 0; }  ///< see render_seconds

@@ -59,7 +59,7 @@ struct Executive::Impl {
       : ex(ex),
         mission(ex.mission_),
         grid(mission.world()),
-        perception(config(), priors(mission)) {}
+        perception(config(), priors(mission, config())) {}
 
   /// Perception's parameters for the executive: a person seen away from the
   /// known one is a new person unless the known one was found missing (so a
@@ -71,7 +71,8 @@ struct Executive::Impl {
   }
 
   /// The map's instances as perception's priors.
-  static std::vector<perception::PriorInstance> priors(const MissionModel& m) {
+  static std::vector<perception::PriorInstance> priors(const MissionModel& m,
+                                                       const perception::PerceptionConfig& c) {
     std::vector<perception::PriorInstance> out;
     for (const world::ObjectInstance& o : m.world().map().objects) {
       perception::PriorInstance p;
@@ -80,6 +81,10 @@ struct Executive::Impl {
       p.position = {o.position.x, o.position.y};
       p.radius = o.radius;
       p.movable = o.movable;
+      // A person is only expected to be named when most of the body is in view.
+      if (std::find(c.person_classes.begin(), c.person_classes.end(), o.object_class) !=
+          c.person_classes.end())
+        p.extent = 1.7, p.height = 1.0;
       out.push_back(p);
     }
     return out;

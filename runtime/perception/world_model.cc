@@ -49,10 +49,16 @@ const Instance* WorldModel::instance_of_track(int track_id) const {
 }
 
 bool WorldModel::expected_visible(const Frame& frame, const PriorInstance& instance) const {
+  const CameraIntrinsics& k = frame.intrinsics;
+  if (instance.extent > 0)
+    for (double f : {0.25, 0.75}) {
+      const Eigen::Vector3d q(instance.position.x(), instance.position.y(), f * instance.extent);
+      const auto pq = project(frame, q);
+      if (!pq || !in_image(k, pq->pixel, config_.image_margin)) return false;
+    }
   const Eigen::Vector3d p(instance.position.x(), instance.position.y(), instance.height);
   const auto proj = project(frame, p);
   if (!proj) return false;
-  const CameraIntrinsics& k = frame.intrinsics;
   if (!in_image(k, proj->pixel, config_.image_margin)) return false;
   if (proj->depth < k.min_range || proj->depth > config_.max_check_range) return false;
   const int u = static_cast<int>(std::floor(proj->pixel.x()));
@@ -130,6 +136,7 @@ std::vector<WorldChange> WorldModel::update(const Frame& frame,
       in.info.radius = config_.new_radius;
       in.info.movable = o.person;
       in.info.height = o.position.z();
+      if (o.person) in.info.extent = config_.person_extent;
       in.from_prior = false;
       in.reported = pos;
       in.track_id = o.track_id;

@@ -23,6 +23,11 @@ struct PriorInstance {
   /// Height, metres, of the point checked for visibility (on the object's
   /// body: a can's middle, a person's chest).
   double height = 0.5;
+  /// The object's full height, metres, when known (> 0): then the instance is
+  /// expected to be seen only when the middle half of it (from 1/4 to 3/4 of
+  /// this height) is in view — a detector cannot name a person from the shins,
+  /// which is all a low camera sees of someone a step away.
+  double extent = 0;
 };
 
 /// A kind of world-model change.
@@ -70,6 +75,7 @@ struct WorldModelConfig {
   /// not given to another track.
   double binding_timeout = 2.0;
   double new_radius = 1.0;  ///< interaction radius given to new instances, metres
+  double person_extent = 1.7;  ///< PriorInstance::extent given to new instances of people, metres
   /// A confirmed track of a movable class far from every instance of its class
   /// takes over a movable instance of the class that no other track holds
   /// (kMoved) rather than making a new one: a person seen elsewhere is the

@@ -168,3 +168,25 @@ TEST(WorldModel, DuplicateIdsAreRejected) {
 
 }  // namespace
 }  // namespace vrpc::perception
+
+namespace vrpc::perception {
+namespace {
+
+TEST(WorldModel, APersonIsExpectedInViewOnlyWithMostOfTheBodyInView) {
+  // A camera 0.3 m above the floor, level (a quadruped's head camera).
+  const Eigen::Isometry3d low = camera_pose({0, 0, 0.3}, 0.0, 0.0);
+  PriorInstance near_person{"human_1", "human", {0.8, 0}, 1.0, true, 1.0, 1.7};
+  PriorInstance far_person{"human_2", "human", {4.0, 0}, 1.0, true, 1.0, 1.7};
+  WorldModel wm({near_person, far_person});
+  const Frame f = render(SyntheticScene{}, low, 0);
+  // 0.8 m away only the shins are in the 47° vertical field: no detector could name them.
+  EXPECT_FALSE(wm.expected_visible(f, wm.find("human_1")->info));
+  EXPECT_TRUE(wm.expected_visible(f, wm.find("human_2")->info));
+  // Without an extent the single visibility point decides (at 0.5 m it is in view up close).
+  near_person.extent = 0;
+  near_person.height = 0.5;
+  EXPECT_TRUE(wm.expected_visible(f, near_person));
+}
+
+}  // namespace
+}  // namespace vrpc::perception
