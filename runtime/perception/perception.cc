@@ -38,6 +38,41 @@ bool Perception::is_person(const std::string& object_class) const {
          config_.person_classes.end();
 }
 
+namespace {
+
+/// The cluster the box is about: of the clusters with at least `min_points` points, the one
+/// with the most points in the box's central window (the middle third across, the middle half
+/// down), ties to the larger cluster. A thin object's box also holds the wall behind it, whose
+/// cluster can be the largest; the object fills the box's centre. −1 when no cluster is large
+/// enough.
+int central_cluster(const Frame& frame, const DetectionBox& box,
+                    const std::vector<Eigen::Vector3d>& points, const Clustering& cl,
+                    int min_points) {
+  const double w = box.x1 - box.x0, h = box.y1 - box.y0;
+  const double u0 = box.x0 + w / 3, u1 = box.x1 - w / 3, v0 = box.y0 + h / 4, v1 = box.y1 - h / 4;
+  const Eigen::Isometry3d camera_from_world = frame.world_from_camera.inverse();
+  const CameraIntrinsics& k = frame.intrinsics;
+  std::vector<int> central(cl.sizes.size(), 0);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const int c = cl.labels[i];
+    if (c < 0) continue;
+    const Eigen::Vector3d q = camera_from_world * points[i];
+    if (q.z() <= 0) continue;
+    const double u = k.fx * q.x() / q.z() + k.cx, v = k.fy * q.y() / q.z() + k.cy;
+    if (u >= u0 && u <= u1 && v >= v0 && v <= v1) ++central[c];
+  }
+  int best = -1;
+  for (int c = 0; c < cl.cluster_count(); ++c) {
+    if (cl.sizes[c] < min_points) continue;
+    if (best < 0 || central[c] > central[best] ||
+        (central[c] == central[best] && cl.sizes[c] > cl.sizes[best]))
+      best = c;
+  }
+  return best;
+}
+
+}  // namespace
+
 PerceptionResult Perception::process(const Frame& frame) {
   const auto t_start = Clock::now();
   const CameraIntrinsics& k = frame.intrinsics;
@@ -67,8 +102,8 @@ PerceptionResult Perception::process(const Frame& frame) {
     dc.eps = std::max(dc.eps, config_.eps_pixel_spacings * spacing);
     const Clustering cl = dbscan(bp.points, dc);
     tm.cluster_us += us_since(t0);
-    const int largest = cl.largest();
-    if (largest < 0 || cl.sizes[largest] < config_.min_points) continue;
+    const int largest = central_cluster(frame, box, bp.points, cl, config_.min_points);
+    if (largest < 0) continue;
 
     t0 = Clock::now();
     const ClusterSummary s = summarize_cluster(bp.points, cl.labels, largest, true);

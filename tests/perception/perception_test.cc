@@ -244,3 +244,29 @@ TEST(Perception, LowScoresEmptyBoxesAndDuplicatesAreDropped) {
 
 }  // namespace
 }  // namespace vrpc::perception
+
+namespace vrpc::perception {
+namespace {
+
+TEST(Perception, AThinObjectsLooseBoxPicksTheObjectNotTheWallBehind) {
+  // A bottle (r 4 cm) 2 m ahead of a camera 0.3 m up, a wall 0.4 m behind it; the detector's box
+  // is three times as wide as the bottle (a trained detector's boxes are not tight), so the wall
+  // has more points in the box than the bottle.
+  SyntheticScene scene;
+  scene.cylinders.push_back({"water", {2.0, 0.0}, 0.04, 0.0, 0.25});
+  scene.boxes.push_back({"", {2.4, -3, 0}, {2.6, 3, 2.5}});
+  const Frame rendered = render(scene, camera_pose({0, 0, 0.3}, 0.0, 0.0), 0);
+  ASSERT_EQ(rendered.boxes.size(), 1u);
+  Frame f = rendered;
+  DetectionBox& b = f.boxes[0];
+  const int w = b.x1 - b.x0;
+  b.x0 -= w, b.x1 += w;
+  b.y0 -= 4;
+  Perception p;
+  const PerceptionResult r = p.process(f);
+  ASSERT_EQ(r.observations.size(), 1u);
+  EXPECT_LT((r.observations[0].raw_position.head<2>() - Eigen::Vector2d(2.0, 0.0)).norm(), 0.08);
+}
+
+}  // namespace
+}  // namespace vrpc::perception
