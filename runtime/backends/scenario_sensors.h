@@ -1,6 +1,7 @@
 // The scenario's simulated head camera and detector, for any backend that
 // moves a robot through a scenario's world: the kinematic base, or the
-// MuJoCo A1 until the vision issue renders MuJoCo's own camera. Renders the
+// MuJoCo A1 with `--camera simulated` (its default is the camera rendered
+// from the MuJoCo scene, mujoco_camera.h). Renders the
 // scenario's objects where they are at a given time, seen from a given
 // base pose, at the camera's rate.
 #pragma once
