@@ -62,7 +62,10 @@ GaitDecision GaitSelector::update(const SceneObservation& obs, double now) {
       pending_ = want;
       pending_since_ = now;
     }
-    if (now - pending_since_ < params_.hold_time) {
+    const double hold = current_ == GaitKind::kWalk && want == GaitKind::kTrot
+                            ? std::max(params_.hold_time, params_.leave_walk_time)
+                            : params_.hold_time;
+    if (now - pending_since_ < hold) {
       d.gait = current_;
       d.reason = reason_;
       return d;

@@ -33,6 +33,10 @@ struct GaitSelectorParams {
   int moving_for_trot = 2;       ///< this many moving people nearby → trot
   double margin = 0.5;           ///< hysteresis on the distances once a rule holds, m
   double hold_time = 1.0;        ///< a non-stairs change must persist this long, s
+  /// Leaving walk for trot must persist this long, s: a resting person who drops out of view
+  /// for a moment must not cause walk → trot → walk within two seconds (each switch is a risk,
+  /// more so while turning beside someone).
+  double leave_walk_time = 3.0;
 };
 
 /// One decision.

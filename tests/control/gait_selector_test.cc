@@ -32,9 +32,26 @@ TEST(GaitSelector, LeavingTheStairsNeedsTheMarginAndTheHoldTime) {
   EXPECT_EQ(s.update(stairs_at(1.8), 1).gait, GaitKind::kWalk);  // within 1.5 + 0.5
   EXPECT_EQ(s.update(stairs_at(2.5), 2).gait, GaitKind::kWalk);  // beyond, but not held yet
   EXPECT_EQ(s.update(stairs_at(2.5), 2.5).gait, GaitKind::kWalk);
-  const GaitDecision d = s.update({}, 3.1);
+  EXPECT_EQ(s.update({}, 3.1).gait, GaitKind::kWalk);  // held past hold_time: leaving walk waits 3 s
+  EXPECT_EQ(s.update({}, 4.9).gait, GaitKind::kWalk);
+  const GaitDecision d = s.update({}, 5.1);
   EXPECT_TRUE(d.changed);
   EXPECT_EQ(d.gait, GaitKind::kTrot);
+}
+
+TEST(GaitSelector, AWalkForARestingPersonIsNotLeftForAMomentsAbsence) {
+  GaitSelector s;
+  SceneObservation resting;
+  resting.people.push_back({1.5, false, 5.0});
+  s.update(resting, 0);
+  s.update(resting, 1.2);
+  ASSERT_EQ(s.current(), GaitKind::kWalk);
+  // Out of view for 2 s (the robot turns away), then seen again: no switch at all.
+  int changes = 0;
+  for (double t = 1.4; t < 3.4; t += 0.2) changes += s.update({}, t).changed;
+  changes += s.update(resting, 3.4).changed;
+  EXPECT_EQ(changes, 0);
+  EXPECT_EQ(s.current(), GaitKind::kWalk);
 }
 
 TEST(GaitSelector, ARestingPersonNearbyMeansWalk) {
@@ -60,13 +77,14 @@ TEST(GaitSelector, SeveralMovingPeopleMeanTrot) {
   SceneObservation o;
   o.people = {{1.5, true, 0}, {2.5, true, 0}};
   s.update(o, 0);
-  const GaitDecision d = s.update(o, 1.5);
+  EXPECT_EQ(s.update(o, 1.5).gait, GaitKind::kWalk);  // leaving walk waits leave_walk_time
+  const GaitDecision d = s.update(o, 3.1);
   EXPECT_EQ(d.gait, GaitKind::kTrot);
   EXPECT_EQ(d.reason, "2 moving people within 3.0 m");
   // Stairs win over moving people.
   SceneObservation both = o;
   both.stairs_ahead = 0.5;
-  EXPECT_EQ(s.update(both, 1.6).gait, GaitKind::kWalk);
+  EXPECT_EQ(s.update(both, 3.2).gait, GaitKind::kWalk);
 }
 
 TEST(GaitSelector, AFlickeringObservationDoesNotChatter) {
