@@ -22,33 +22,21 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_timing.h"
 #include "runtime/perception/darknet_labels.h"
 #include "runtime/perception/detection_eval.h"
 #include "runtime/perception/image_file.h"
 #include "runtime/perception/yolo_detector.h"
 
 using namespace vrpc::perception;
+namespace bench = vrpc::bench;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-/// This thread's CPU time, ms (with --threads 1 OpenCV runs on this thread).
-double cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
-}
+using bench::Clock;
+using bench::cpu_ms;
+using bench::ms_since;
+using bench::quantile;
 
 /// Parses a number option; throws naming the option and the value.
 double number(const char* option, const char* value, double lo, double hi) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/bench_timing.h"
 #include "runtime/perception/box_lifting.h"
 #include "runtime/perception/cluster_summary.h"
 #include "runtime/perception/dbscan.h"
@@ -22,28 +23,14 @@
 #include "runtime/perception/synthetic_scene.h"
 
 using namespace vrpc::perception;
+namespace bench = vrpc::bench;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-/// This thread's CPU time, ms (less sensitive than wall time to other
-/// processes on a shared machine).
-double cpu_ms() {
-  timespec ts{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
-  return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
-}
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * (v.size() - 1) + 0.5))];
-}
+using bench::Clock;
+using bench::cpu_ms;
+using bench::ms_since;
+using bench::quantile;
 
 /// The scene at time t: two people walking (one near), a doctor, two cans, walls.
 SyntheticScene scene_at(double t) {

@@ -1,5 +1,7 @@
 #include "runtime/perception/darknet_cfg.h"
 
+#include "runtime/perception/darknet_labels.h"
+
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -8,12 +10,6 @@ namespace vrpc::perception {
 
 namespace {
 
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r\n");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r\n");
-  return s.substr(b, e - b + 1);
-}
 
 [[noreturn]] void fail(const std::string& path, int line, const std::string& what) {
   throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
@@ -37,7 +33,7 @@ std::vector<T> to_list(const DarknetSection& s, const std::string& key, const st
   std::stringstream in(s.get(key));
   std::string item;
   while (std::getline(in, item, ',')) {
-    item = trim(item);
+    item = trim_blanks(item);
     if (item.empty()) continue;
     try {
       std::size_t used = 0;
@@ -99,19 +95,19 @@ DarknetCfg parse_darknet_cfg(const std::string& text, const std::string& path) {
     std::string line = raw;
     const auto comment = line.find_first_of("#;");
     if (comment != std::string::npos) line.erase(comment);
-    line = trim(line);
+    line = trim_blanks(line);
     if (line.empty()) continue;
     if (line.front() == '[') {
       if (line.back() != ']' || line.size() < 3)
         fail(path, line_no, "malformed section header '" + line + "'");
-      cfg.sections.push_back({trim(line.substr(1, line.size() - 2)), line_no, {}});
+      cfg.sections.push_back({trim_blanks(line.substr(1, line.size() - 2)), line_no, {}});
       continue;
     }
     const auto eq = line.find('=');
     if (eq == std::string::npos)
       fail(path, line_no, "expected key=value or [section], got '" + line + "'");
     if (cfg.sections.empty()) fail(path, line_no, "key=value before the first [section]");
-    std::string key = trim(line.substr(0, eq));
+    std::string key = trim_blanks(line.substr(0, eq));
     std::string value;
     for (char ch : line.substr(eq + 1))
       if (ch != ' ' && ch != '\t') value += ch;

@@ -9,14 +9,15 @@
 
 namespace vrpc::perception {
 
-namespace {
-
-std::string trim(const std::string& s) {
+std::string trim_blanks(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r\n");
   if (b == std::string::npos) return "";
   const auto e = s.find_last_not_of(" \t\r\n");
   return s.substr(b, e - b + 1);
 }
+
+namespace {
+
 
 std::string read_text(const std::string& path, const char* what) {
   std::ifstream in(path, std::ios::binary);
@@ -41,7 +42,7 @@ std::vector<std::string> read_class_names(const std::string& path) {
   const std::vector<std::string> lines = split_lines(read_text(path, "class names file"));
   std::vector<std::string> names;
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    const std::string name = trim(lines[i]);
+    const std::string name = trim_blanks(lines[i]);
     const std::string where = path + ":" + std::to_string(i + 1) + ": ";
     if (name.empty())
       throw std::runtime_error(
@@ -61,7 +62,7 @@ std::vector<std::string> read_image_list(const std::string& path) {
   const fs::path dir = fs::path(path).parent_path();
   std::vector<std::string> images;
   for (const std::string& raw : split_lines(read_text(path, "image list"))) {
-    const std::string line = trim(raw);
+    const std::string line = trim_blanks(raw);
     if (line.empty()) continue;
     fs::path p(line);
     if (p.is_relative() && !fs::exists(p) && !dir.empty()) p = dir / p;
@@ -80,7 +81,7 @@ std::vector<DarknetLabel> parse_darknet_labels(const std::string& text, const st
   std::vector<DarknetLabel> labels;
   const std::vector<std::string> lines = split_lines(text);
   for (std::size_t i = 0; i < lines.size(); ++i) {
-    const std::string line = trim(lines[i]);
+    const std::string line = trim_blanks(lines[i]);
     if (line.empty()) continue;
     const std::string where = path + ":" + std::to_string(i + 1) + ": ";
     std::istringstream in(line);

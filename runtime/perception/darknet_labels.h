@@ -28,6 +28,10 @@ struct DarknetLabel {
 /// it as a class) or a name given twice.
 std::vector<std::string> read_class_names(const std::string& path);
 
+/// `s` without leading and trailing blanks (space, tab, CR, LF); the darknet
+/// text files (names, lists, labels, cfg) are read line by line through it.
+std::string trim_blanks(const std::string& s);
+
 /// Reads a darknet image list: one path per non-empty line. Relative paths
 /// are taken relative to the list's directory unless they exist relative to
 /// the working directory (darknet's own rule). Throws std::runtime_error for
