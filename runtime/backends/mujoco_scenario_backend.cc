@@ -43,8 +43,8 @@ MujocoScenarioBackend::MujocoScenarioBackend(Scenario scenario,
     instance_body_.push_back(b);
     if (b >= 0) body_instance_[b] = static_cast<int>(i);
   }
-  camera_ = std::make_unique<MujocoCamera>(m, intrinsics_of(scenario_.camera),
-                                           mj_name2id(m, mjOBJ_BODY, "trunk"));
+  trunk_body_ = mj_name2id(m, mjOBJ_BODY, "trunk");
+  camera_ = std::make_unique<MujocoCamera>(m, intrinsics_of(scenario_.camera), trunk_body_);
   if (options_.detector == DetectorSource::kYolo) {
     perception::YoloDetectorConfig yc;
     yc.confidence_threshold = options_.detector_confidence;
@@ -108,13 +108,11 @@ void MujocoScenarioBackend::place_objects() {
     double* quat = d->mocap_quat + 4 * k;
     quat[0] = std::cos(yaw / 2), quat[1] = quat[2] = 0, quat[3] = std::sin(yaw / 2);
   }
-  mj_kinematics(m, d);
 }
 
 Eigen::Isometry3d MujocoScenarioBackend::camera_pose() const {
-  const mjModel* m = legs_->mj_model();
   const mjData* d = legs_->mj_data();
-  const int trunk = mj_name2id(m, mjOBJ_BODY, "trunk");
+  const int trunk = trunk_body_;
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   base.translation() = Eigen::Vector3d(d->xpos[3 * trunk], d->xpos[3 * trunk + 1],
                                        d->xpos[3 * trunk + 2]);
@@ -127,6 +125,9 @@ Eigen::Isometry3d MujocoScenarioBackend::camera_pose() const {
 
 MujocoRender MujocoScenarioBackend::render_now(bool segmentation) {
   if (!camera_) throw std::logic_error("render_now: the camera is not rendered");
+  // The objects' bodies where place_objects() put them (the simulator's own step computes
+  // positions before it moves them).
+  mj_kinematics(legs_->mj_model(), legs_->mj_data_mutable());
   MujocoRender r = camera_->render(legs_->mj_data(), camera_pose(), segmentation);
   r.frame.time = time();
   return r;
@@ -145,12 +146,10 @@ std::optional<perception::Frame> MujocoScenarioBackend::capture() {
   if (yolo_) {
     f.boxes = yolo_->detect(f.rgb, f.intrinsics.width, f.intrinsics.height);
   } else {
-    DatasetOptions thresholds;
-    std::vector<int> body_class(body_instance_.size(), -1);
-    for (std::size_t b = 0; b < body_instance_.size(); ++b) body_class[b] = body_instance_[b];
+    // Segmentation boxes labelled by instance index (body_instance_), then named by its class.
     for (const LabelledBox& lb : boxes_from_segmentation(r.body, f.intrinsics.width,
-                                                         f.intrinsics.height, body_class,
-                                                         thresholds)) {
+                                                         f.intrinsics.height, body_instance_,
+                                                         DatasetOptions{})) {
       perception::DetectionBox box;
       box.object_class = scenario_.instances[lb.class_index].object_class;
       box.score = 1.0;

@@ -95,6 +95,7 @@ class MujocoScenarioBackend : public Backend {
   double accel_ = 0.6;      // m/s², planar
   double yaw_accel_ = 1.5;  // rad/s²
   ScenarioSensors sensors_;
+  int trunk_body_ = -1;             // the robot's trunk (camera mount, hidden from the camera)
   std::vector<int> instance_body_;  // scenario instance → MuJoCo body
   std::vector<int> body_instance_;  // MuJoCo body → scenario instance, −1
   std::unique_ptr<MujocoCamera> camera_;

@@ -151,7 +151,9 @@ TEST(DatasetGenerator, WritesDarknetFilesAndIsDeterministic) {
     ss << f.rdbuf();
     return ss.str();
   };
-  EXPECT_EQ(slurp(root / "a" / "vrpc.names"), "nurse\ndoctor\npatient\nhuman\nperson\ncan\nwater\nbag\n");
+  // The generator's classes are the committed detector's, in its label order.
+  EXPECT_EQ(slurp(root / "a" / "vrpc.names"),
+            slurp(fs::path(VRPC_SOURCE_DIR) / "runtime/perception/models/vrpc-yolo.names"));
   std::istringstream list(slurp(root / "a" / "train.txt"));
   int listed = 0;
   for (std::string line; std::getline(list, line); ++listed) {

@@ -1,6 +1,5 @@
 // darknet_labels.h (names, image lists, label files) and darknet_cfg.h.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -8,6 +7,7 @@
 
 #include "runtime/perception/darknet_cfg.h"
 #include "runtime/perception/darknet_labels.h"
+#include "tests/perception/scratch_dir.h"
 
 namespace vrpc::perception {
 namespace {
@@ -17,24 +17,7 @@ namespace fs = std::filesystem;
 const std::string kTestModelDir = std::string(VRPC_SOURCE_DIR) + "/tests/perception/data/yolo-test";
 
 /// A fresh scratch directory for one test.
-/// Removes the scratch directories when the test program ends.
-struct ScratchDirs {
-  std::vector<fs::path> dirs;
-  ~ScratchDirs() {
-    std::error_code ec;
-    for (const fs::path& d : dirs) fs::remove_all(d, ec);
-  }
-};
-ScratchDirs scratch_dirs;
-
-fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("vrpc_darknet_files_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  scratch_dirs.dirs.push_back(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return test_util::scratch_dir("vrpc_darknet_files", name); }
 
 void write(const fs::path& p, const std::string& text) {
   std::ofstream(p, std::ios::binary) << text;

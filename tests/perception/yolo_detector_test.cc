@@ -5,7 +5,6 @@
 #include "runtime/perception/yolo_detector.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -17,6 +16,7 @@
 #include <tuple>
 
 #include "runtime/perception/darknet_cfg.h"
+#include "tests/perception/scratch_dir.h"
 
 namespace vrpc::perception {
 namespace {
@@ -151,24 +151,7 @@ TEST(DecodeYolo, RejectsRaggedOutputs) {
 
 // ---------------------------------------------------------------- loading
 
-/// Removes the scratch directories when the test program ends.
-struct ScratchDirs {
-  std::vector<fs::path> dirs;
-  ~ScratchDirs() {
-    std::error_code ec;
-    for (const fs::path& d : dirs) fs::remove_all(d, ec);
-  }
-};
-ScratchDirs scratch_dirs;
-
-fs::path scratch(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("vrpc_yolo_detector_" + std::to_string(getpid()) + "_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  scratch_dirs.dirs.push_back(d);
-  return d;
-}
+fs::path scratch(const std::string& name) { return test_util::scratch_dir("vrpc_yolo_detector", name); }
 
 /// Writes a darknet 0.2 weights file for `cfg`: kernels N(0, sigma²) (He
 /// scaled when sigma < 0) from a fixed seed, batch norm as identity (scale 1,
