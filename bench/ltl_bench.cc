@@ -11,7 +11,11 @@
 //   and every formula taking over 10 ms; --list prints the states, edges
 //   and time of every formula.
 // bench_ltl --formula TEXT prints the simplified formula and the automaton
-// size of one formula (for investigating).
+// size of one formula (for investigating); with BENCH_DUMP=1 also the
+// reduced TGBA and the automaton, with BENCH_DEGEN=1 the SCCs of the TGBA
+// (states, marks of their edges) and the degeneralized sizes per order, with
+// BENCH_EQUIV=1 the pairs of TGBA states whose formulas imply each other
+// (checked by translation).
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -19,12 +23,14 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "compiler/automata/bdd_dict.h"
+#include "compiler/automata/degeneralize.h"
 #include "compiler/automata/ltl_to_tgba.h"
 #include "compiler/automata/simulation.h"
 #include "compiler/automata/text.h"
@@ -216,6 +222,43 @@ int main(int argc, char** argv) {
       std::printf("TGBA %zu states %u sets", t.num_states(), t.num_sets);
       t = scc_filter(reverse_simulation(direct_simulation(t)));
       std::printf(", after simulation %zu states\n", t.num_states());
+      if (std::getenv("BENCH_DEGEN")) {
+        Tgba d = scc_filter(direct_simulation(scc_filter(ltl_to_tgba(g))));
+        SccInfo info = compute_sccs(d);
+        std::printf("direct-sim TGBA %zu states %u sets, %d SCCs\n", d.num_states(), d.num_sets,
+                    info.count);
+        for (int c = 0; c < info.count; ++c) {
+          int n = 0;
+          for (StateId q = 0; q < d.num_states(); ++q) n += info.scc_of[q] == c;
+          std::set<Marks> ms;
+          for (StateId q = 0; q < d.num_states(); ++q)
+            for (const TgbaEdge& e : d.out[q])
+              if (info.scc_of[q] == c && info.scc_of[e.dst] == c) ms.insert(e.acc);
+          std::printf("  scc %d: %d states, marks", c, n);
+          for (Marks m : ms) std::printf(" %llx", static_cast<unsigned long long>(m));
+          std::printf("\n");
+        }
+        std::vector<unsigned> o;
+        for (unsigned i = 0; i < d.num_sets; ++i) o.push_back(i);
+        std::vector<unsigned> ro(o.rbegin(), o.rend());
+        Nba n1 = degeneralize(d, o), n2 = degeneralize(d, ro);
+        std::printf("degen: order %zu reversed %zu", n1.num_states(), n2.num_states());
+        if (auto n3 = degeneralize_per_scc(d)) std::printf(" per-scc %zu", n3->num_states());
+        std::printf("\n");
+      }
+      if (std::getenv("BENCH_EQUIV")) {
+        // Pairs of states of the reduced TGBA whose formulas are equivalent.
+        std::vector<Formula> sf;
+        for (const std::string& nm : t.names) sf.push_back(parse(nm));
+        for (std::size_t i = 0; i < sf.size(); ++i)
+          for (std::size_t j = i + 1; j < sf.size(); ++j) {
+            bool ij = translate(Formula::And(sf[i], Formula::Not(sf[j]))).num_edges() == 0;
+            bool ji = translate(Formula::And(sf[j], Formula::Not(sf[i]))).num_edges() == 0;
+            if (ij || ji) std::printf("  %zu %s %zu\n", i, ij && ji ? "==" : ij ? "=>" : "<=", j);
+          }
+        for (std::size_t i = 0; i < sf.size(); ++i)
+          std::printf("  %zu: %s\n", i, t.names[i].c_str());
+      }
       if (std::getenv("BENCH_DUMP")) {
         for (StateId q = 0; q < t.num_states(); ++q)
           for (const TgbaEdge& e : t.out[q])

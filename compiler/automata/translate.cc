@@ -1,7 +1,8 @@
 // The LTL -> Büchi pipeline, modelled on Spot's `ltl2tgba -B`:
 // simplify (ltl/simplify.h), symbolic tableau to a TGBA (ltl_to_tgba.h),
 // SCC filtering and direct simulation on the TGBA, SCC-aware
-// degeneralization (degeneralize.h), then SCC filtering, direct and
+// degeneralization (degeneralize.h; several acceptance orders, global and
+// per SCC, keeping the smallest result), then SCC filtering, direct and
 // reverse simulation (simulation.h) on the state-based automaton; for
 // syntactic obligations,
 // the minimal weak deterministic automaton (wdba.h) when it is smaller.
@@ -376,13 +377,26 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
       if (std::any_of(tried.begin(), tried.end(),
                       [&](const Nba& x) { return same_structure(x, d); }))
         continue;
-      if (orders.size() > 1) tried.push_back(d);
+      tried.push_back(d);
       Nba c = reduce_ba(d, false);
       if (first || c.num_states() < b.num_states() ||
           (c.num_states() == b.num_states() && c.num_edges() < b.num_edges()))
         b = std::move(c);
       first = false;
       if (b.num_states() <= t.num_states()) break;  // as small as the TGBA: good enough
+    }
+    // Each accepting SCC with its own order (the global orders above tie
+    // the SCCs together, and above 3 sets try only two orders).
+    if (b.num_states() > t.num_states() && t.num_states() > 1 && t.num_states() <= 64) {
+      if (std::optional<Nba> d = degeneralize_per_scc(t)) {
+        if (std::none_of(tried.begin(), tried.end(),
+                         [&](const Nba& x) { return same_structure(x, *d); })) {
+          Nba c = reduce_ba(*d, false);
+          if (c.num_states() < b.num_states() ||
+              (c.num_states() == b.num_states() && c.num_edges() < b.num_edges()))
+            b = std::move(c);
+        }
+      }
     }
     if (reverse && b.num_states() > 1 && b.num_states() <= kReverseMax)
       b = reduce_ba(b, true, true);

@@ -326,6 +326,10 @@ F s_U(F a, F b) {
   if (F rest = without_G(b, a)) return s_W(a, rest);  // a U (b | G a) = a W b
   if (a.is_tt()) return s_F(b);
   if (b.kind() == Op::kU && b[0] == a) return b;
+  // a U b = F b when F b implies a (a then holds wherever b is still ahead);
+  // only tried for eventual a, where the implication can hold.
+  if (a.is_eventual())
+    if (F fb = s_F(b); imp(fb, a)) return fb;
   if (a.kind() == Op::kX && b.kind() == Op::kX) return s_X(F::U(a[0], b[0]));
   return F::U(a, b);
 }
@@ -334,6 +338,9 @@ F s_R(F a, F b) {
   if (b.is_universal() || imp(b, a)) return b;
   if (a.is_ff()) return s_G(b);
   if (b.kind() == Op::kR && b[0] == a) return b;
+  // a R b = G b when a implies G b (the dual of a U b = F b).
+  if (a.is_universal())
+    if (F gb = s_G(b); imp(a, gb)) return gb;
   if (a.kind() == Op::kX && b.kind() == Op::kX) return s_X(F::R(a[0], b[0]));
   return F::R(a, b);
 }
@@ -343,6 +350,8 @@ F s_W(F a, F b) {
   if (F rest = without_G(b, a)) return s_W(a, rest);  // a W (b | G a) = a W b
   if (b.is_ff()) return s_G(a);
   if (a.is_universal()) return s_or({a, b});
+  // a W e = e | G a for eventual e (a U e = e).
+  if (b.is_eventual()) return s_or({b, s_G(a)});
   if (b.kind() == Op::kW && b[0] == a) return b;
   if (a.kind() == Op::kX && b.kind() == Op::kX) return s_X(F::W(a[0], b[0]));
   return F::W(a, b);
@@ -351,6 +360,8 @@ F s_W(F a, F b) {
 F s_M(F a, F b) {
   if (imp(b, a)) return b;
   if (b.is_tt()) return s_F(a);
+  // a M u = u & F a for universal u (the dual of a W e = e | G a).
+  if (b.is_universal()) return s_and({b, s_F(a)});
   if (b.kind() == Op::kM && b[0] == a) return b;
   if (a.kind() == Op::kX && b.kind() == Op::kX) return s_X(F::M(a[0], b[0]));
   return F::M(a, b);

@@ -36,8 +36,10 @@ struct SimplifyOptions {
 /// (`G u` = `u`, `a R u` = `u`), suspension (`X s` = `s` for `s` both
 /// eventual and universal), `F a | F b` = `F(a | b)`, `G a & G b` = `G(a & b)`,
 /// `X a & X b` = `X(a & b)`, `G F a | G F b` = `G F(a | b)`, `F(a U b)` = `F b`,
-/// `G(a R b)` = `G b`, and implication-based pruning of `&`/`|` children and
-/// of `U`/`R`/`W`/`M` operands. Results are memoized.
+/// `G(a R b)` = `G b`, `a U b` = `F b` when `F b` implies `a`, `a R b` = `G b`
+/// when `a` implies `G b`, `a W e` = `e | G a` for eventual `e`, `a M u` =
+/// `u & F a` for universal `u`, and implication-based pruning of `&`/`|`
+/// children and of `U`/`R`/`W`/`M` operands. Results are memoized.
 Formula simplify(Formula f, const SimplifyOptions& opts = {});
 
 }  // namespace vrpc::ltl

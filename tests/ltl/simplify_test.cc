@@ -58,6 +58,21 @@ TEST(Simplify, EventualityAndUniversality) {
   EXPECT_EQ(s(F::G(F::R(a(), b()))), "Gb");    // G(a R b) = G b
 }
 
+TEST(Simplify, UntilAndReleaseWithImpliedOperand) {
+  // a U b = F b when F b implies a; a R b = G b when a implies G b.
+  EXPECT_EQ(s(F::U(F::F(a()), a())), "Fa");
+  EXPECT_EQ(s(F::R(F::G(a()), a())), "Ga");
+  EXPECT_EQ(s(F::Not(F::R(F::G(a()), a()))), "F!a");
+  // Not when the implication fails.
+  EXPECT_EQ(s(F::U(F::F(b()), a())), "Fb U a");
+}
+
+TEST(Simplify, WeakUntilWithEventualAndStrongReleaseWithUniversal) {
+  // a W e = e | G a for eventual e; a M u = u & F a for universal u.
+  EXPECT_EQ(simplify(F::W(b(), F::F(a()))), F::Or(F::F(a()), F::G(b())));
+  EXPECT_EQ(simplify(F::M(F::F(b()), F::G(a()))), F::And(F::G(a()), F::F(b())));
+}
+
 TEST(Simplify, Merging) {
   // Children of & and | are ordered by creation id, so compare formulas.
   EXPECT_EQ(simplify(F::Or(F::F(a()), F::F(b()))), F::F(F::Or(a(), b())));
