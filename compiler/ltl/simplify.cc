@@ -395,6 +395,8 @@ F prune(Op op, F built) {
   return is_and ? F::And(std::move(out)) : F::Or(std::move(out));
 }
 
+F simp_rec(F f);
+
 /// Pairs a binary temporal child with a unary sibling: for `|`,
 /// `(a U b) | G a` = `a W b`; for `&`, `(a R b) & F a` = `a M b` and
 /// `(a W b) & F b` = `a U b`. Returns `built` unchanged when nothing pairs.
@@ -406,6 +408,33 @@ F pair_up(Op op, F built) {
   for (std::size_t i = 0; i < kids.size(); ++i) {
     F k = kids[i];
     F partner, repl;
+    if ((op == Op::kOr && k.kind() == Op::kU && k[1].kind() == Op::kAnd) ||
+        (op == Op::kAnd && k.kind() == Op::kR && k[1].kind() == Op::kOr)) {
+      // (a U (b & e)) | !(a U b) = (a & !b) W ((!a & !b) | (b & e)) for
+      // eventual e: at the first position where !a | b holds, b & e holds
+      // there or never later (e at j holds at every earlier position), and
+      // !a & !b makes a U b false. Dually (negated), (a R (b | u)) & !(a R b)
+      // for universal u.
+      const bool is_or = op == Op::kOr;
+      std::vector<F> plain, ev;
+      for (F c : k[1].children())
+        ((is_or ? c.is_eventual() : c.is_universal()) ? ev : plain).push_back(c);
+      if (!plain.empty() && !ev.empty()) {
+        F a = is_or ? k[0] : negate_nnf(k[0]), na = is_or ? negate_nnf(k[0]) : k[0];
+        F b0 = is_or ? F::And(plain) : F::Or(plain);
+        F b = is_or ? b0 : negate_nnf(b0), nb = is_or ? negate_nnf(b0) : b0;
+        F e = is_or ? F::And(ev) : negate_nnf(F::Or(ev));
+        auto it = find(is_or ? F::R(na, nb) : F::U(a, b));
+        if (it != kids.end()) {
+          F w = F::W(F::And(a, nb), F::Or(F::And(na, nb), F::And(b, e)));
+          kids[i] = simp_rec(is_or ? w : negate_nnf(w));
+          kids.erase(it);
+          changed = true;
+          i = static_cast<std::size_t>(-1);  // restart: indices moved
+          continue;
+        }
+      }
+    }
     if (op == Op::kOr && k.kind() == Op::kU) {
       partner = F::G(k[0]);
       repl = F::W(k[0], k[1]);

@@ -38,7 +38,9 @@ struct SimplifyOptions {
 /// `X a & X b` = `X(a & b)`, `G F a | G F b` = `G F(a | b)`, `F(a U b)` = `F b`,
 /// `G(a R b)` = `G b`, `a U b` = `F b` when `F b` implies `a`, `a R b` = `G b`
 /// when `a` implies `G b`, `a W e` = `e | G a` for eventual `e`, `a M u` =
-/// `u & F a` for universal `u`, and implication-based pruning of `&`/`|`
+/// `u & F a` for universal `u`, `(a U (b & e)) | !(a U b)` =
+/// `(a & !b) W ((!a & !b) | (b & e))` for eventual `e` (and its dual), and
+/// implication-based pruning of `&`/`|`
 /// children and of `U`/`R`/`W`/`M` operands. Results are memoized.
 Formula simplify(Formula f, const SimplifyOptions& opts = {});
 

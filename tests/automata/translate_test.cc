@@ -198,3 +198,39 @@ TEST(Translate, SimplifiedFormulaAgreesWithSemantics) {
 
 }  // namespace
 }  // namespace vrpc::automata
+
+namespace vrpc::automata {
+namespace {
+
+/// (a U (b & e)) | !(a U b) for eventual e, and its dual (a R (b | u)) &
+/// !(a R b) for universal u, are rewritten by the simplifier into a weak
+/// until (ltl/simplify.cc, pair_up): checked on random operands and words,
+/// formula and automaton.
+TEST(Translate, UntilImplicationRewriteAgreesWithSemantics) {
+  std::mt19937_64 rng(2026);
+  int rewritten = 0;
+  for (int i = 0; i < 1500; ++i) {
+    Formula x = random_formula(rng, 1 + static_cast<int>(rng() % 4));
+    Formula y = random_formula(rng, 1 + static_cast<int>(rng() % 4));
+    Formula z = random_formula(rng, 1 + static_cast<int>(rng() % 3));
+    const bool dual = i % 2 == 1;
+    Formula f = dual ? Formula::And(Formula::R(x, Formula::Or(y, Formula::G(Formula::F(z)))),
+                                    Formula::Not(Formula::R(x, y)))
+                     : Formula::Or(Formula::U(x, Formula::And(y, Formula::F(z))),
+                                   Formula::Not(Formula::U(x, y)));
+    Formula g = ltl::simplify(f);
+    if (g.kind() == ltl::Op::kW || g.kind() == ltl::Op::kM) ++rewritten;
+    Nba n = translate(f);
+    for (int k = 0; k < 10; ++k) {
+      LassoWord w = random_word(rng);
+      const bool want = verify::holds(f, w);
+      ASSERT_EQ(verify::holds(g, w), want)
+          << ltl::to_string(f) << " simplified to " << ltl::to_string(g) << " on " << to_string(w);
+      ASSERT_EQ(verify::accepts(n, w), want) << ltl::to_string(f) << " on " << to_string(w);
+    }
+  }
+  EXPECT_GT(rewritten, 100);  // the rule did fire
+}
+
+}  // namespace
+}  // namespace vrpc::automata

@@ -67,6 +67,18 @@ TEST(Simplify, UntilAndReleaseWithImpliedOperand) {
   EXPECT_EQ(s(F::U(F::F(b()), a())), "Fb U a");
 }
 
+TEST(Simplify, UntilImplyingUntilWithEventuality) {
+  // (a U (b & F c)) | !(a U b) = (a & !b) W ((!a & !b) | (b & F c)), and
+  // the dual (a R (b | G c)) & !(a R b).
+  F fc = F::F(c()), gc = F::G(c());
+  F f = F::Or(F::U(a(), F::And(b(), fc)), F::Not(F::U(a(), b())));
+  F want = F::W(F::And(a(), F::Not(b())), F::Or(F::And(F::Not(a()), F::Not(b())), F::And(b(), fc)));
+  EXPECT_EQ(simplify(f), simplify(want));
+  EXPECT_EQ(simplify(f).kind(), Op::kW);
+  F d = F::And(F::R(a(), F::Or(b(), gc)), F::Not(F::R(a(), b())));
+  EXPECT_EQ(simplify(d).kind(), Op::kM);
+}
+
 TEST(Simplify, WeakUntilWithEventualAndStrongReleaseWithUniversal) {
   // a W e = e | G a for eventual e; a M u = u & F a for universal u.
   EXPECT_EQ(simplify(F::W(b(), F::F(a()))), F::Or(F::F(a()), F::G(b())));
