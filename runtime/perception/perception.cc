@@ -43,21 +43,25 @@ namespace {
 /// The cluster the box is about: of the clusters with at least `min_points` points, the one
 /// with the most points in the box's central window (the middle third across, the middle half
 /// down), ties to the larger cluster. A thin object's box also holds the wall behind it, whose
-/// cluster can be the largest; the object fills the box's centre. −1 when no cluster is large
-/// enough.
+/// cluster can be the largest; the object fills the box's centre. With `nearest`, of the
+/// clusters with at least a quarter of the best one's central points, the nearest to the
+/// camera: a loose box off-centre on a bottle may hold more wall than bottle in its centre, but
+/// what a box is about stands in front of its background. −1 when no cluster is large enough.
 int central_cluster(const Frame& frame, const DetectionBox& box,
                     const std::vector<Eigen::Vector3d>& points, const Clustering& cl,
-                    int min_points) {
+                    int min_points, bool nearest) {
   const double w = box.x1 - box.x0, h = box.y1 - box.y0;
   const double u0 = box.x0 + w / 3, u1 = box.x1 - w / 3, v0 = box.y0 + h / 4, v1 = box.y1 - h / 4;
   const Eigen::Isometry3d camera_from_world = frame.world_from_camera.inverse();
   const CameraIntrinsics& k = frame.intrinsics;
   std::vector<int> central(cl.sizes.size(), 0);
+  std::vector<double> depth_sum(cl.sizes.size(), 0);
   for (std::size_t i = 0; i < points.size(); ++i) {
     const int c = cl.labels[i];
     if (c < 0) continue;
     const Eigen::Vector3d q = camera_from_world * points[i];
     if (q.z() <= 0) continue;
+    depth_sum[c] += q.z();
     const double u = k.fx * q.x() / q.z() + k.cx, v = k.fy * q.y() / q.z() + k.cy;
     if (u >= u0 && u <= u1 && v >= v0 && v <= v1) ++central[c];
   }
@@ -68,7 +72,13 @@ int central_cluster(const Frame& frame, const DetectionBox& box,
         (central[c] == central[best] && cl.sizes[c] > cl.sizes[best]))
       best = c;
   }
-  return best;
+  if (!nearest || best < 0 || central[best] == 0) return best;
+  auto depth = [&](int c) { return depth_sum[c] / cl.sizes[c]; };
+  int front = best;
+  for (int c = 0; c < cl.cluster_count(); ++c)
+    if (cl.sizes[c] >= min_points && 4 * central[c] >= central[best] && depth(c) < depth(front))
+      front = c;
+  return front;
 }
 
 }  // namespace
@@ -102,7 +112,8 @@ PerceptionResult Perception::process(const Frame& frame) {
     dc.eps = std::max(dc.eps, config_.eps_pixel_spacings * spacing);
     const Clustering cl = dbscan(bp.points, dc);
     tm.cluster_us += us_since(t0);
-    const int largest = central_cluster(frame, box, bp.points, cl, config_.min_points);
+    const int largest = central_cluster(frame, box, bp.points, cl, config_.min_points,
+                                        !is_person(box.object_class));
     if (largest < 0) continue;
 
     t0 = Clock::now();

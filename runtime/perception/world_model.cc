@@ -118,6 +118,13 @@ std::vector<WorldChange> WorldModel::update(const Frame& frame,
   std::vector<WorldChange> changes;
   const double t = frame.time;
   std::vector<bool> seen(instances_.size(), false);
+  const Eigen::Vector2d camera = frame.world_from_camera.translation().head<2>();
+  // How much a sighting at `pos` says about a fixed object's place: boxes are looser and depth
+  // coarser far away, and a thin object's box holds more background.
+  auto sighting_weight = [&](const Eigen::Vector2d& pos) {
+    const double r = std::max(0.5, (pos - camera).norm());
+    return 1.0 / (r * r);
+  };
   auto report = [&](ChangeKind kind, const Instance& in, int track) {
     changes.push_back({kind, in.info.id, in.info.object_class, in.info.position, track, t});
   };
@@ -135,6 +142,7 @@ std::vector<WorldChange> WorldModel::update(const Frame& frame,
       in.info.position = pos;
       in.info.radius = config_.new_radius;
       in.info.movable = o.person;
+      in.estimate_weight = sighting_weight(pos);
       in.info.height = o.position.z();
       if (o.person) in.info.extent = config_.person_extent;
       in.from_prior = false;
@@ -168,6 +176,16 @@ std::vector<WorldChange> WorldModel::update(const Frame& frame,
         in.reported = pos;
         report(ChangeKind::kMoved, in, o.track_id);
       }
+    } else if (!in.from_prior) {
+      // A fixed object perception found was placed by its first confirmed sightings, maybe from
+      // afar through a loose box; nearer ones refine it (older sightings fade, so the robot's
+      // own approach decides). Map instances keep the map's position.
+      const Eigen::Vector2d raw = o.raw_position.head<2>();  // this frame's, not the track's
+      const double w = sighting_weight(raw);
+      in.estimate_weight *= 0.9;
+      in.info.position =
+          (in.estimate_weight * in.info.position + w * raw) / (in.estimate_weight + w);
+      in.estimate_weight += w;
     }
   }
   for (std::size_t i = 0; i < instances_.size(); ++i) {

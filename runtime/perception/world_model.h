@@ -60,6 +60,9 @@ struct Instance {
   double last_seen = -1;   ///< time of the latest observation bound to it (-1: never)
   int track_id = 0;        ///< the track bound to it (0: none yet)
   Eigen::Vector2d reported = Eigen::Vector2d::Zero();  ///< position of the last change report
+  /// A fixed instance perception found: the weight of its position estimate,
+  /// a running mean of its sightings weighted by 1/range² (see `update`).
+  double estimate_weight = 0;
 };
 
 /// Parameters of the world model.
@@ -74,7 +77,7 @@ struct WorldModelConfig {
   /// Seconds: an instance whose bound track was seen more recently than this is
   /// not given to another track.
   double binding_timeout = 2.0;
-  double new_radius = 1.0;  ///< interaction radius given to new instances, metres
+  double new_radius = 1.0;     ///< interaction radius given to new instances, metres
   double person_extent = 1.7;  ///< PriorInstance::extent given to new instances of people, metres
   /// A confirmed track of a movable class far from every instance of its class
   /// takes over a movable instance of the class that no other track holds

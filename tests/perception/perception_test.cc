@@ -268,5 +268,30 @@ TEST(Perception, AThinObjectsLooseBoxPicksTheObjectNotTheWallBehind) {
   EXPECT_LT((r.observations[0].raw_position.head<2>() - Eigen::Vector2d(2.0, 0.0)).norm(), 0.08);
 }
 
+TEST(Perception, AThinObjectsBoxOffCentreStillPicksTheObject) {
+  // The bottle of the test above, 1.2 m ahead, a wall 0.4 m behind it; the box is four bottles
+  // wide and shifted by 3/4 of the bottle's width, so that the bottle fills under a third of its
+  // central window: the wall has more central points. The bottle stands in front: it is the
+  // object.
+  for (int side : {-1, 1}) {
+    SyntheticScene scene;
+    scene.cylinders.push_back({"water", {1.2, 0.0}, 0.04, 0.0, 0.25});
+    scene.boxes.push_back({"", {1.6, -3, 0}, {1.8, 3, 2.5}});
+    const Frame rendered = render(scene, camera_pose({0, 0, 0.3}, 0.0, 0.0), 0);
+    ASSERT_EQ(rendered.boxes.size(), 1u);
+    Frame f = rendered;
+    DetectionBox& b = f.boxes[0];
+    const int w = b.x1 - b.x0;
+    const int c = (b.x0 + b.x1) / 2 + side * w * 3 / 4;  // the box's centre, off the bottle
+    b.x0 = c - 2 * w, b.x1 = c + 2 * w;
+    b.y0 -= 6;
+    Perception p;
+    const PerceptionResult r = p.process(f);
+    ASSERT_EQ(r.observations.size(), 1u) << "side " << side;
+    EXPECT_LT((r.observations[0].raw_position.head<2>() - Eigen::Vector2d(1.2, 0.0)).norm(), 0.08)
+        << "side " << side;
+  }
+}
+
 }  // namespace
 }  // namespace vrpc::perception

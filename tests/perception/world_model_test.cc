@@ -102,6 +102,22 @@ TEST(WorldModel, ANewCanBecomesANewInstance) {
   EXPECT_EQ(e[0].id, "can#4");
 }
 
+TEST(WorldModel, ANewFixedObjectIsPlacedByItsNearestSightings) {
+  // A bottle at (5, 0) first placed 0.4 m off from 4.5 m away (a loose box), then seen from
+  // 1 m at its true place as the robot walks up: the estimate follows the near sightings. The
+  // map's can keeps the map's position whatever perception says.
+  WorldModel wm({can_at("can", 2, 2)});
+  auto frame_from = [](double x) { return render({}, camera_pose({x, 0, 0.3}, 0.0, 0.0), 0); };
+  for (int h = 1; h <= 6; ++h)
+    wm.update(frame_from(0.5), {seen("water", 7, h, 5.3, 0.3), seen("can", 4, h, 2.3, 2.0)});
+  ASSERT_NE(wm.find("water#1"), nullptr);
+  EXPECT_LT((wm.find("water#1")->info.position - Eigen::Vector2d(5.3, 0.3)).norm(), 1e-9);
+  for (int h = 7; h <= 12; ++h)
+    wm.update(frame_from(4.0), {seen("water", 7, h, 5.0, 0.0), seen("can", 4, h, 2.3, 2.0)});
+  EXPECT_LT((wm.find("water#1")->info.position - Eigen::Vector2d(5.0, 0.0)).norm(), 0.05);
+  EXPECT_EQ(wm.find("can")->info.position, Eigen::Vector2d(2, 2));
+}
+
 TEST(WorldModel, MissingMovablePersonFoundElsewhereHasMoved) {
   WorldModelConfig cfg;
   cfg.missing_after = 2;
