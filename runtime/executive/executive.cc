@@ -59,7 +59,9 @@ struct Executive::Impl {
       : ex(ex),
         mission(ex.mission_),
         grid(mission.world()),
-        perception(config(), priors(mission, config())) {}
+        perception(config(), priors(mission, config())) {
+    ex.knowledge_.person_classes = config().person_classes;
+  }
 
   /// Perception's parameters for the executive: a person seen away from the
   /// known one is a new person unless the known one was found missing (so a

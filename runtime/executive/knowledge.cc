@@ -2,9 +2,12 @@
 
 #include <algorithm>
 
+#include "runtime/perception/perception.h"
+
 namespace vrpc::executive {
 
-Knowledge::Knowledge(const MissionModel& mission) : mission_(mission) {
+Knowledge::Knowledge(const MissionModel& mission)
+    : person_classes(perception::PerceptionConfig{}.person_classes), mission_(mission) {
   for (const world::ObjectInstance& o : mission.world().map().objects) {
     KnownInstance k;
     k.id = o.id;

@@ -4,6 +4,7 @@
 // is computed from it (the gate: only what is seen now counts).
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <limits>
 #include <string>
@@ -53,7 +54,9 @@ class Knowledge {
   /// Whether instance `inst` counts as observed at time t (seen within the
   /// observation window and not missing).
   bool observed(const KnownInstance& inst, double t) const {
-    return !inst.missing && inst.last_seen >= t - observe_window;
+    const bool person = std::find(person_classes.begin(), person_classes.end(),
+                                  inst.object_class) != person_classes.end();
+    return !inst.missing && inst.last_seen >= t - (person ? observe_window : fixed_observe_window);
   }
 
   /// The observed label at x at time t: region propositions by position;
@@ -76,8 +79,16 @@ class Knowledge {
   /// for an unbound object), unsearched ones only.
   std::vector<const world::Region*> unsearched_regions_for(int prop) const;
 
-  /// Seconds an instance stays observed after its last sighting.
+  /// Seconds a person stays observed after its last sighting.
   double observe_window = 0.6;
+  /// Seconds any other object stays observed after its last sighting: the
+  /// head camera, 0.3 m up, loses a bottle or a bin under its nose in the
+  /// last half metre of the approach, and such objects do not walk away
+  /// (perception still reports them missing when their place is in view and
+  /// empty, which ends the window at once).
+  double fixed_observe_window = 3.0;
+  /// The classes `observe_window` is for (by default perception's person classes).
+  std::vector<std::string> person_classes;
 
  private:
   /// The label at x where an object proposition counts the instances

@@ -127,6 +127,14 @@ TEST(Knowledge, ObservedLabelNeedsAFreshSightingWithinTheRadius) {
   EXPECT_EQ(k.observed_label({3.0, 4.5}, 10.0) >> nurse & 1, 0u);  // 1.5 m: outside radius 1
   k.find("nurse_1")->missing = true;
   EXPECT_EQ(k.observed_label(near, 10.0) >> nurse & 1, 0u);
+  // A bin stays observed for 3 s (the low camera loses it under its nose), a nurse for 0.6 s.
+  const int can = m.prop_index("can");
+  const world::Point at_bin{12.0, 1.5};
+  k.find("b")->last_seen = 7.5;
+  EXPECT_EQ(k.observed_label(at_bin, 10.0) >> can & 1, 1u);
+  EXPECT_EQ(k.observed_label(at_bin, 10.6) >> can & 1, 0u);
+  k.find("b")->missing = true;
+  EXPECT_EQ(k.observed_label(at_bin, 10.0) >> can & 1, 0u);
   // The doctor counts for doctor^{B | C} in B, and would not in A.
   KnownInstance& d = k.add("doctor#2", "doctor", {3.0, 6.0});
   EXPECT_FALSE(k.valid_for(m.prop_index("doctor^{B | C}"), d));
