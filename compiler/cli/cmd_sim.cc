@@ -48,6 +48,14 @@ int run_sim(SimCliOptions& o, const GlobalOptions& g) {
     print_error("give the bundle: vrpc sim --bundle B --scenario S");
     return kError;
   }
+  if (o.run.backend == "mujoco" && o.jobs > 1) {
+    // Two MuJoCo runs rendering in one process crashed (free(): invalid pointer); processes
+    // are independent.
+    print_error("--jobs " + std::to_string(o.jobs) +
+                " with --backend mujoco: the mujoco backend runs one at a time in a process "
+                "(valid: --jobs 1); run several vrpc sim processes with different --seed instead");
+    return kError;
+  }
   std::optional<RunSetup> setup = make_run_setup(o.run, g);
   if (!setup) return kError;
   executive::SimOptions so;
@@ -55,6 +63,11 @@ int run_sim(SimCliOptions& o, const GlobalOptions& g) {
   so.seed = o.seed;
   so.jobs = o.jobs;
   so.run = setup->options;
+  if (o.run.backend != "kinematic") {
+    setup->backend.reset();  // built to check the options; each run builds its own
+    const RunCliOptions ro = o.run;
+    so.backend = [ro](const backends::Scenario& sc) { return make_backend(ro, sc); };
+  }
   ProgressBar bar("sim");
   std::vector<executive::SimRun> runs =
       executive::monte_carlo(*setup->mission, setup->scenario, so, [&](int done) {
@@ -80,7 +93,11 @@ int run_sim(SimCliOptions& o, const GlobalOptions& g) {
   }
   std::cout << std::fixed << std::setprecision(2);
   std::cout << "vrpc: sim " << o.run.bundle << " on " << setup->scenario_name << ": " << o.runs
-            << " runs, seed " << o.seed << ", " << o.jobs << " job(s)\n";
+            << " runs, seed " << o.seed << ", " << o.jobs << " job(s), " << o.run.backend;
+  if (o.run.backend == "mujoco")
+    std::cout << " (" << o.run.camera << " camera"
+              << (o.run.camera == "rendered" ? ", " + o.run.detector + " detector" : "") << ")";
+  std::cout << '\n';
   std::cout << "  success rate     " << 100.0 * completed / std::max(1, o.runs) << " % ("
             << completed << "/" << o.runs << ")\n";
   std::cout << "  feasible worlds  " << feasible << "/" << o.runs
@@ -128,12 +145,21 @@ Action register_sim(CLI::App& app, const GlobalOptions& g) {
       ->check(CLI::Range(0, 1000000));
   app.add_option("--time-limit", o->run.time_limit, "Seconds per run (default: the scenario's)");
   app.add_option("--csv", o->csv, "Write one line per run to this CSV file");
+  app.add_option("--backend", o->run.backend,
+                 "kinematic (fast, 2-D) or mujoco (the legged A1; minutes a run)")
+      ->capture_default_str();
+  app.add_option("--camera", o->run.camera, "mujoco: rendered or simulated (as vrpc run)")
+      ->capture_default_str();
+  app.add_option("--detector", o->run.detector, "rendered camera: yolo or segmentation")
+      ->capture_default_str();
+  app.add_option("--detector-model", o->run.detector_model,
+                 "directory of vrpc-yolo.{cfg,weights,names} (default: the committed model)");
   app.footer(
       "Each run changes the scenario at random (backends/scenario_variation.h: objects moved\n"
       "within their regions, some missing, extra instances, random walkers, route timing,\n"
-      "detector rates) and executes the bundle on the kinematic backend. The oracle knows the true "
-      "world and re-chooses the NBA\n"
-      "path over it. Exit: 0 every run completed, 1 some did not, 2 an error.");
+      "detector rates) and executes the bundle on the backend (kinematic unless --backend\n"
+      "mujoco). The oracle knows the true world and re-chooses the NBA path over it.\n"
+      "Exit: 0 every run completed, 1 some did not, 2 an error.");
   return [o, &g] { return run_sim(*o, g); };
 }
 

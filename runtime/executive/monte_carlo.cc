@@ -102,10 +102,13 @@ std::vector<SimRun> monte_carlo(const MissionModel& mission, const backends::Sce
     for (int i = next++; i < options.runs; i = next++) {
       backends::Scenario sc =
           backends::vary_scenario(base, run_seed(options.seed, i), options.variation);
-      std::unique_ptr<backends::KinematicBackend> backend;
+      std::unique_ptr<backends::Backend> backend;
       {
         std::lock_guard<std::mutex> lock(build_mutex());
-        backend = std::make_unique<backends::KinematicBackend>(sc);
+        if (options.backend)
+          backend = options.backend(sc);
+        else
+          backend = std::make_unique<backends::KinematicBackend>(sc);
       }
       EventLog log;
       log.set_keep(false);

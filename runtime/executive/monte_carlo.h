@@ -1,12 +1,15 @@
 // Monte Carlo runs of a bundle (`vrpc sim`): randomized variations of a
-// scenario (backends/scenario_variation.h) executed on the kinematic backend,
-// with the path length of a full-knowledge oracle for comparison.
+// scenario (backends/scenario_variation.h) executed on the kinematic backend
+// (or another one the caller builds), with the path length of a full-knowledge oracle for
+// comparison.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
+#include "runtime/backends/backend.h"
 #include "runtime/backends/scenario.h"
 #include "runtime/backends/scenario_variation.h"
 #include "runtime/executive/executive.h"
@@ -20,6 +23,9 @@ struct SimOptions {
   int jobs = 1;                          ///< threads
   RunOptions run;                        ///< the executive's options (cycles, time limit, ...)
   backends::VariationOptions variation;  ///< how much each run differs
+  /// Builds the backend of one run on its varied scenario (called under a
+  /// lock); empty: the kinematic backend.
+  std::function<std::unique_ptr<backends::Backend>(const backends::Scenario&)> backend;
 };
 
 /// One run of the series.
