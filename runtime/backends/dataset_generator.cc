@@ -25,16 +25,16 @@ struct PoolScene {
   mjModel* m = nullptr;
   mjData* d = nullptr;
   struct Body {
-    int id = -1;         // MuJoCo body
-    int mocap = -1;      // index into mocap_pos
+    int id = -1;     // MuJoCo body
+    int mocap = -1;  // index into mocap_pos
     int class_index = 0;
     Shape shape;
     std::vector<std::pair<int, std::string>> geoms;  // geom id, slot
   };
   std::vector<Body> bodies;
-  std::vector<int> body_class;                     // body id → class index
-  std::vector<std::array<float, 4>> base_rgba;     // per geom
-  std::vector<int> tinted_geoms;                   // walls, obstacles, steps, floor
+  std::vector<int> body_class;                  // body id → class index
+  std::vector<std::array<float, 4>> base_rgba;  // per geom
+  std::vector<int> tinted_geoms;                // walls, obstacles, steps, floor
   ~PoolScene() {
     if (d) mj_deleteData(d);
     if (m) mj_deleteModel(m);
@@ -73,7 +73,8 @@ std::unique_ptr<PoolScene> make_pool(const world::Map& map, const DatasetOptions
     const int body = p->m->geom_bodyid[g];
     if (p->body_class[body] >= 0) {
       for (PoolScene::Body& b : p->bodies)
-        if (b.id == body) b.geoms.emplace_back(g, n.substr(n.find('/') + 1, n.rfind('/') - n.find('/') - 1));
+        if (b.id == body)
+          b.geoms.emplace_back(g, n.substr(n.find('/') + 1, n.rfind('/') - n.find('/') - 1));
     } else if (body == 0) {
       p->tinted_geoms.push_back(g);
     }
@@ -135,8 +136,8 @@ DatasetSummary generate_dataset(const std::vector<world::Map>& maps, const std::
   for (const world::Map& m : maps) pools.push_back(make_pool(m, o));
   std::vector<std::unique_ptr<MujocoCamera>> cameras;
   for (const auto& p : pools)
-    cameras.push_back(std::make_unique<MujocoCamera>(p->m, o.intrinsics,
-                                                     mj_name2id(p->m, mjOBJ_BODY, "trunk")));
+    cameras.push_back(
+        std::make_unique<MujocoCamera>(p->m, o.intrinsics, mj_name2id(p->m, mjOBJ_BODY, "trunk")));
 
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> U(0, 1);
@@ -170,8 +171,8 @@ DatasetSummary generate_dataset(const std::vector<world::Map>& maps, const std::
     for (PoolScene::Body& b : p.bodies) {
       std::map<std::string, std::array<double, 3>> slot;
       const bool can = o.classes[b.class_index] == "can";
-      const auto& can_rgb = can_colours[static_cast<std::size_t>(U(rng) * can_colours.size()) %
-                                        can_colours.size()];
+      const auto& can_rgb =
+          can_colours[static_cast<std::size_t>(U(rng) * can_colours.size()) % can_colours.size()];
       for (auto& [g, s] : b.geoms) {
         auto [it, fresh] = slot.try_emplace(s);
         if (fresh) {
@@ -193,7 +194,8 @@ DatasetSummary generate_dataset(const std::vector<world::Map>& maps, const std::
       for (int c = 0; c < 3; ++c) m->light_dir[3 * l + c] = dir[c];
     }
     const float amb = static_cast<float>(uni(0.12, 0.45)), dif = static_cast<float>(uni(0.2, 0.55));
-    for (int c = 0; c < 3; ++c) m->vis.headlight.ambient[c] = amb, m->vis.headlight.diffuse[c] = dif;
+    for (int c = 0; c < 3; ++c)
+      m->vis.headlight.ambient[c] = amb, m->vis.headlight.diffuse[c] = dif;
 
     // The camera: somewhere free, facing anywhere.
     double cx = 0, cy = 0;
@@ -216,7 +218,8 @@ DatasetSummary generate_dataset(const std::vector<world::Map>& maps, const std::
     std::vector<std::pair<world::Point, double>> placed;  // centre, radius
     std::vector<int> used(p.bodies.size(), 0);
     for (int k = 0; k < n_obj; ++k) {
-      const int cls = static_cast<int>(U(rng) * o.classes.size()) % static_cast<int>(o.classes.size());
+      const int cls =
+          static_cast<int>(U(rng) * o.classes.size()) % static_cast<int>(o.classes.size());
       int bi = -1;
       for (std::size_t j = 0; j < p.bodies.size(); ++j)
         if (p.bodies[j].class_index == cls && !used[j]) {
@@ -228,7 +231,9 @@ DatasetSummary generate_dataset(const std::vector<world::Map>& maps, const std::
       const bool small = b.shape.height < 1.0;
       const double r = b.shape.bounding_radius();
       for (int t = 0; t < 30; ++t) {
-        const double dist = small ? uni(0.7, 4.5) : uni(1.2, 7.0);
+        const double dist = small                             ? uni(0.7, 4.5)
+                            : U(rng) < o.near_people_fraction ? uni(0.5, 1.5)
+                                                              : uni(1.2, 7.0);
         const double bearing = yaw + uni(-half_fov - 0.1, half_fov + 0.1);
         const double x = cx + dist * std::cos(bearing), y = cy + dist * std::sin(bearing);
         if (!clear(p.scene, map.bounds, x, y, r + 0.02)) continue;
@@ -285,11 +290,11 @@ DatasetSummary generate_dataset(const std::vector<world::Map>& maps, const std::
   std::string names;
   for (const std::string& c : o.classes) names += c + "\n";
   write_text(root / "vrpc.names", names);
-  write_text(root / "vrpc.data", "classes=" + std::to_string(o.classes.size()) + "\ntrain=" +
-                                     (named / "train.txt").string() + "\nvalid=" +
-                                     (named / "val.txt").string() + "\nnames=" +
-                                     (named / "vrpc.names").string() + "\nbackup=" +
-                                     (named / "backup").string() + "\n");
+  write_text(root / "vrpc.data", "classes=" + std::to_string(o.classes.size()) +
+                                     "\ntrain=" + (named / "train.txt").string() +
+                                     "\nvalid=" + (named / "val.txt").string() +
+                                     "\nnames=" + (named / "vrpc.names").string() +
+                                     "\nbackup=" + (named / "backup").string() + "\n");
   fs::create_directories(root / "backup");
   sum.render_ms = o.images ? 1000 * render_s / o.images : 0;
   return sum;

@@ -20,18 +20,22 @@ namespace vrpc::backends {
 
 /// Choices of a data set.
 struct DatasetOptions {
-  int images = 4000;               ///< images in all (both splits)
+  int images = 4000;                  ///< images in all (both splits)
   double validation_fraction = 0.15;  ///< share of the held-out split
-  std::uint64_t seed = 1;          ///< fixes every image
+  std::uint64_t seed = 1;             ///< fixes every image
   /// Classes, in label-index order (the detector's names file).
-  std::vector<std::string> classes = {"nurse", "doctor", "patient", "human",
+  std::vector<std::string> classes = {"nurse",  "doctor", "patient", "human",
                                       "person", "can",    "water",   "bag"};
-  int per_class = 2;               ///< drawable bodies of each class (objects in one image)
-  int max_objects = 5;             ///< objects placed in front of the camera, at most
-  double shadow_fraction = 0.3;    ///< share of images rendered with shadows
-  int min_box_pixels = 40;         ///< a box needs this many visible pixels
-  int min_box_width = 4;           ///< pixels
-  int min_box_height = 6;          ///< pixels
+  int per_class = 2;    ///< drawable bodies of each class (objects in one image)
+  int max_objects = 5;  ///< objects placed in front of the camera, at most
+  /// Share of the people placed 0.5–1.5 m away, seen from the thighs or knees
+  /// down as the robot's low camera sees a person it walks up to (the others
+  /// stand 1.2–7 m away).
+  double near_people_fraction = 0.3;
+  double shadow_fraction = 0.3;             ///< share of images rendered with shadows
+  int min_box_pixels = 40;                  ///< a box needs this many visible pixels
+  int min_box_width = 4;                    ///< pixels
+  int min_box_height = 6;                   ///< pixels
   perception::CameraIntrinsics intrinsics;  ///< the head camera (320×240, 60° wide)
   /// The directory the image lists and vrpc.data name (empty: the output
   /// directory), for rendering into a temporary that is renamed after.
@@ -47,10 +51,10 @@ struct DatasetSummary {
 
 /// One labelled box (darknet label: class index and a normalized box).
 struct LabelledBox {
-  int class_index = 0;   ///< into DatasetOptions::classes
-  int x0 = 0, y0 = 0;    ///< top-left pixel (inclusive)
-  int x1 = 0, y1 = 0;    ///< bottom-right pixel (exclusive)
-  int pixels = 0;        ///< visible pixels of the object
+  int class_index = 0;  ///< into DatasetOptions::classes
+  int x0 = 0, y0 = 0;   ///< top-left pixel (inclusive)
+  int x1 = 0, y1 = 0;   ///< bottom-right pixel (exclusive)
+  int pixels = 0;       ///< visible pixels of the object
 };
 
 /// Renders the data set of `maps` (named by `map_names`, for messages) into
