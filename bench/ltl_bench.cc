@@ -339,5 +339,11 @@ int main(int argc, char** argv) {
                 formulas.size(), st, ed, l2s, l2e, sps, spe, median, mx, note.c_str());
   }
   for (const auto& b : bigger) std::printf("%s\n", b.c_str());
+  if (std::getenv("VRPC_BDD_STATS")) {
+    bddStat bs;
+    bdd_stats(&bs);
+    std::fprintf(stderr, "bdd: produced %ld nodes, table %d, free %d, vars %d, cache %d, gc %d\n",
+                 bs.produced, bs.nodenum, bs.freenodes, bs.varnum, bs.cachesize, bs.gbcnum);
+  }
   return all_met ? 0 : 1;
 }

@@ -27,7 +27,10 @@ void ensure_bdd_init() {
   static bool done = false;
   if (done) return;
   done = true;
-  bdd_init(1 << 18, 1 << 15);
+  // A small node table to start with (BuDDy grows it when a garbage
+  // collection frees too little): the translations' nodes then stay close
+  // together in memory; 1 << 18 nodes made first translations slower.
+  bdd_init(1 << 14, 1 << 14);
   bdd_setvarnum(2);
   bdd_gbc_hook(quiet_gbc);
   bdd_setmaxincrease(1 << 22);

@@ -26,6 +26,12 @@ using Cube = std::vector<std::pair<int, bool>>;  // (var, positive)
 /// tree with a prefix stack (no cover is copied).
 class Isop {
  public:
+  Isop() {
+    // Sized once for the largest memo: no rehash during a translation.
+    memo_.reserve(kMaxMemo + 1);
+    keep_.reserve(2 * (kMaxMemo + 1));
+  }
+
   /// Appends to `cover` cubes whose disjunction lies in [lo, hi]. `hi` must
   /// be positive unate in the variables from `positive_from` on (as the
   /// expansions are in the next and promise variables), which saves
@@ -35,8 +41,14 @@ class Isop {
     // The cover depends only on the BDDs (cubes are over variable indices),
     // so the memo is shared by all translations; it is dropped when large.
     if (memo_.size() > kMaxMemo) {
-      memo_.clear();
       keep_.clear();
+      if (memo_.bucket_count() > 4 * (kMaxMemo + 1)) {
+        // A large translation grew the table: start again from the usual size.
+        memo_ = {};
+        memo_.reserve(kMaxMemo + 1);
+      } else {
+        memo_.clear();
+      }
     }
     compute(lo, hi);
     Cube prefix;
@@ -59,12 +71,15 @@ class Isop {
   bdd compute(const bdd& lo, const bdd& hi) {
     if (lo == bddfalse) return bddfalse;
     if (hi == bddtrue) return bddtrue;
-    Key key(lo.id(), hi.id());
-    if (auto it = memo_.find(key); it != memo_.end()) return it->second.result;
+    // The entry is filled in place (references into an unordered_map stay
+    // valid while the recursion inserts); sub-intervals are strictly lower
+    // in the BDDs, so the recursion never meets this unfinished entry.
+    auto [it, inserted] = memo_.try_emplace(Key(lo.id(), hi.id()));
+    if (!inserted) return it->second.result;
+    Entry& e = it->second;
     int vl = lo == bddtrue ? INT32_MAX : bdd_var2level(bdd_var(lo));
     int vh = hi == bddfalse ? INT32_MAX : bdd_var2level(bdd_var(hi));
     int level = std::min(vl, vh);
-    Entry e;
     e.var = bdd_level2var(level);
     bdd l0 = vl == level ? bdd_low(lo) : lo, l1 = vl == level ? bdd_high(lo) : lo;
     bdd h0 = vh == level ? bdd_low(hi) : hi, h1 = vh == level ? bdd_high(hi) : hi;
@@ -81,11 +96,9 @@ class Isop {
     e.his = unate ? h0 : h0 & h1;
     bdd rs = compute(e.los, e.his);
     e.result = bdd_ite(bdd_ithvar(e.var), r1, r0) | rs;
-    bdd result = e.result;
     keep_.push_back(lo);
     keep_.push_back(hi);
-    memo_.emplace(key, std::move(e));
-    return result;
+    return e.result;
   }
 
   void emit(const bdd& lo, const bdd& hi, Cube& prefix, std::vector<Cube>& cover) {
@@ -103,7 +116,12 @@ class Isop {
     emit(e.los, e.his, prefix, cover);
   }
 
-  static constexpr std::size_t kMaxMemo = 1 << 16;
+  // Small: the memo's entries keep their BDD nodes alive, and a large memo
+  // (it was 1 << 16) spreads the node table and the memo itself over more
+  // memory than the caches hold, which slowed every new BDD operation (the
+  // first translation of robotics formulas by ~15 %); sharing within a
+  // translation and its inner translations needs far fewer entries.
+  static constexpr std::size_t kMaxMemo = 1 << 12;
   int positive_from_ = INT32_MAX;
   std::unordered_map<Key, Entry, KeyHash> memo_;
   std::vector<bdd> keep_;  // keeps the keys' nodes alive

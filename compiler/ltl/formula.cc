@@ -62,6 +62,10 @@ struct Factory {
   // (class, binding node) -> proposition; binding null for plain names.
   std::unordered_map<std::string, std::vector<Proposition*>> by_name;
 
+  // Sized for tens of thousands of formulas, so that interning rarely
+  // rehashes the table in the middle of a translation.
+  Factory() { table.reserve(1 << 15); }
+
   static Factory& get() {
     static Factory* f = new Factory();  // intentionally leaked: formulas outlive statics
     return *f;

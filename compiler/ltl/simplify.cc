@@ -19,6 +19,14 @@ struct PairHash {
 
 /// Memo tables; thread_local so concurrent translations do not race.
 struct Memo {
+  // Sized once, so that the first simplifications of new formulas rarely
+  // rehash a table.
+  Memo() {
+    pos.reserve(1 << 12);
+    neg.reserve(1 << 12);
+    simp.reserve(1 << 12);
+    imp.reserve(1 << 14);
+  }
   std::unordered_map<Formula, Formula> pos, neg, simp;
   std::unordered_map<std::pair<std::uint32_t, std::uint32_t>, bool, PairHash> imp;
 };
