@@ -42,11 +42,17 @@ std::optional<LetterSpace> LetterSpace::of_roots(const std::vector<int>& roots) 
   return sp;
 }
 
+const LetterSet* LetterSpace::memoized(int node) const {
+  auto it = std::lower_bound(memo_nodes_.begin(), memo_nodes_.end(), node);
+  if (it == memo_nodes_.end() || *it != node) return nullptr;
+  return &memo_letters_[static_cast<std::size_t>(it - memo_nodes_.begin())];
+}
+
 LetterSet LetterSpace::letters(const bdd& guard) {
   // Iterative post-order over the nodes not yet memoized.
   const int root = guard.id();
-  auto known = [&](int r) { return r <= 1 || memo_.count(r) != 0; };
-  auto value = [&](int r) { return r == 0 ? LetterSet{} : r == 1 ? all_ : memo_.at(r); };
+  auto known = [&](int r) { return r <= 1 || memoized(r) != nullptr; };
+  auto value = [&](int r) { return r == 0 ? LetterSet{} : r == 1 ? all_ : *memoized(r); };
   std::vector<int> stack{root};
   while (!stack.empty()) {
     const int r = stack.back();
@@ -66,7 +72,9 @@ LetterSet LetterSpace::letters(const bdd& guard) {
     LetterSet m{};
     for (unsigned w = 0; w < words_; ++w)
       m[w] = (l[w] & ~with_var_[i][w]) | (h[w] & with_var_[i][w]);
-    memo_.emplace(r, m);
+    auto pos = std::lower_bound(memo_nodes_.begin(), memo_nodes_.end(), r);
+    memo_letters_.insert(memo_letters_.begin() + (pos - memo_nodes_.begin()), m);
+    memo_nodes_.insert(pos, r);
     stack.pop_back();
   }
   return value(root);

@@ -9,7 +9,6 @@
 #include <array>
 #include <cstdint>
 #include <optional>
-#include <unordered_map>
 #include <vector>
 
 namespace vrpc::automata {
@@ -64,7 +63,13 @@ class LetterSpace {
   unsigned num_letters_ = 1, words_ = 1;
   std::vector<LetterSet> with_var_;  ///< per variable, the letters where it is true
   LetterSet all_{};
-  std::unordered_map<int, LetterSet> memo_;  ///< BDD node -> letters
+  /// The letters of a memoized BDD node, or null.
+  const LetterSet* memoized(int node) const;
+
+  // BDD node -> letters, as a sorted vector (guards have few nodes: no
+  // allocation per node, unlike a hash map).
+  std::vector<int> memo_nodes_;
+  std::vector<LetterSet> memo_letters_;
 };
 
 }  // namespace vrpc::automata

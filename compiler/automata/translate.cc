@@ -51,24 +51,25 @@ bool marks_agree_in_sccs(const Tgba& t) {
   return true;
 }
 
-/// Merges edges that differ only by their marks where one set of marks
-/// contains the other (after restore_state_based all marks of a state agree).
-Tgba remerge(const Tgba& t) {
+/// Merges, in place, edges that differ only by their marks where one set of
+/// marks contains the other (after restore_state_based all marks of a state
+/// agree).
+void remerge(Tgba& t) {
   bool duplicates = false;
   for (const auto& edges : t.out)
     for (std::size_t i = 0; i < edges.size() && !duplicates; ++i)
       for (std::size_t j = i + 1; j < edges.size() && !duplicates; ++j)
         duplicates = edges[i].dst == edges[j].dst && edges[i].acc == edges[j].acc;
-  if (!duplicates) return t;  // add_edge would rebuild the same edges in the same order
+  if (!duplicates) return;  // add_edge would rebuild the same edges in the same order
   Tgba r;
-  r.aps = t.aps;
+  r.aps = std::move(t.aps);
   r.num_sets = t.num_sets;
   r.initial = t.initial;
-  r.names = t.names;
+  r.names = std::move(t.names);
   r.out.resize(t.num_states());
   for (StateId s = 0; s < t.num_states(); ++s)
     for (const TgbaEdge& e : t.out[s]) r.add_edge(s, e.dst, e.guard, e.acc);
-  return r;
+  t = std::move(r);
 }
 
 /// SCC filtering and direct simulation, to a fixpoint (at most 3 rounds);
@@ -82,7 +83,7 @@ Nba reduce_ba(const Nba& b, bool reverse = false, bool reduced = false) {
     if (round > 0 || !reduced) {
       t = scc_filter(t);
       restore_state_based(t);
-      t = remerge(t);
+      remerge(t);
       t = direct_simulation(t);
     }
     if (reverse) {
@@ -93,7 +94,8 @@ Nba reduce_ba(const Nba& b, bool reverse = false, bool reduced = false) {
       Tgba r = scc_filter(reverse_simulation(t));
       if (r.num_states() < t.num_states() && marks_agree_in_sccs(r)) {
         restore_state_based(r);
-        t = remerge(r);
+        remerge(r);
+        t = std::move(r);
       } else {
         t = reverse_simulation(t, true);
       }
@@ -102,7 +104,8 @@ Nba reduce_ba(const Nba& b, bool reverse = false, bool reduced = false) {
   }
   t = scc_filter(t);
   restore_state_based(t);
-  return nba_of_state_based_tgba(remerge(t));
+  remerge(t);
+  return nba_of_state_based_tgba(t);
 }
 
 Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
