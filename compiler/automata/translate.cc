@@ -305,7 +305,7 @@ ltl::Formula drop_trivial_children(ltl::Formula g, const TranslateOptions& opts)
 /// reverse simulation (skipped for the inner translations, whose automata
 /// only serve language checks).
 Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions& opts,
-                         bool try_wdba, bool reverse);
+                         bool try_wdba, bool reverse, std::size_t* tgba_states = nullptr);
 
 /// Whether `f` has a subformula both eventual and universal (like `G F a`):
 /// the two directions of the suspension rewrites only differ on such
@@ -323,12 +323,15 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
   if (!opts.simplify) return translate_simplified(f, ltl::nnf(f), opts, try_wdba, check_children);
   ltl::Formula g = ltl::simplify(f);
   if (opts.reduce && check_children) g = drop_trivial_children(g, opts);
-  Nba b = translate_simplified(f, g, opts, try_wdba, check_children);
+  std::size_t tgba_states = 0;
+  Nba b = translate_simplified(f, g, opts, try_wdba, check_children, &tgba_states);
   if (opts.reduce && check_children && b.num_states() > 2 && b.num_states() <= 32 &&
-      (has_suspendable(g) || has_suspendable(f))) {
+      b.num_states() > tgba_states && (has_suspendable(g) || has_suspendable(f))) {
     // The other direction of the suspension rewrites sometimes wins (on
     // the bench suites, not on automata above 32 states since reverse
-    // simulation, where it costs most).
+    // simulation, where it costs most, nor on automata no bigger than
+    // their reduced TGBA, like G F a & G F b: the same heuristic as for
+    // the acceptance orders below, saving a second translation).
     ltl::Formula g2 = ltl::simplify(f, {.merge_under_f = false});
     if (g2 != g) {
       Nba b2 = translate_simplified(f, g2, opts, try_wdba, true);
@@ -341,7 +344,7 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
 }
 
 Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions& opts,
-                         bool try_wdba, bool reverse) {
+                         bool try_wdba, bool reverse, std::size_t* tgba_states) {
   std::vector<ltl::Formula> state_formulas;
   Tgba t = ltl_to_tgba(g, opts.simplify, state_formulas);
   if (opts.reduce) {
@@ -350,6 +353,7 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
   } else {
     t = scc_filter(t);  // degeneralize needs marks confined to accepting SCCs
   }
+  if (tgba_states) *tgba_states = t.num_states();
   Nba b;
   if (!opts.reduce) {
     b = degeneralize(t);
