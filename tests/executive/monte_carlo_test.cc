@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "fixtures.h"
+#include "runtime/backends/kinematic_backend.h"
 #include "runtime/backends/scenario_loader.h"
 
 namespace vrpc::executive {
@@ -35,6 +36,30 @@ TEST(MonteCarlo, DeterministicAndIndependentOfThreads) {
   // Different seeds give different worlds.
   EXPECT_NE(run_seed(11, 0), run_seed(11, 1));
   EXPECT_NE(run_seed(11, 0), run_seed(12, 0));
+}
+
+TEST(MonteCarlo, EachRunUsesTheGivenBackendOnItsVariation) {
+  // The factory sees every run's varied scenario once; a backend that does not move the robot
+  // makes every run time out, so the factory's backend is the one that ran.
+  MissionModel m = testing::model_of("lab");
+  SimOptions o;
+  o.runs = 2;
+  o.seed = 3;
+  o.run.time_limit = 5;
+  std::vector<std::uint64_t> seeds;
+  o.backend = [&](const backends::Scenario& sc) -> std::unique_ptr<backends::Backend> {
+    seeds.push_back(sc.seed);
+    backends::Scenario frozen = sc;
+    frozen.limits.max_speed = frozen.limits.max_reverse_speed = frozen.limits.max_lateral_speed = 0;
+    return std::make_unique<backends::KinematicBackend>(frozen);
+  };
+  std::vector<SimRun> runs = monte_carlo(m, scenario("lab_paper"), o);
+  ASSERT_EQ(seeds.size(), 2u);
+  EXPECT_NE(seeds[0], seeds[1]);
+  for (const SimRun& r : runs) {
+    EXPECT_EQ(r.outcome.kind, OutcomeKind::kTimeout);
+    EXPECT_LT(r.outcome.path_length, 0.01);
+  }
 }
 
 TEST(MonteCarlo, OracleKnowsTheTrueWorld) {
