@@ -1,7 +1,7 @@
 // What the executive knows of the world during a run: the map's prior
 // instances, what perception added or found missing, when each instance was
 // last seen, and which regions have been searched. The observed label L(x)
-// is computed from it (the gate: only what is seen now counts).
+// is computed from it (the gate: only what has been seen lately counts).
 #pragma once
 
 #include <algorithm>
