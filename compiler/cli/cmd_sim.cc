@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -26,6 +27,7 @@ struct SimCliOptions {
   std::uint64_t seed = 1;
   int jobs = 1;
   std::string csv;
+  std::string log_dir;
 };
 
 double median(std::vector<double> v) {
@@ -63,6 +65,16 @@ int run_sim(SimCliOptions& o, const GlobalOptions& g) {
   so.seed = o.seed;
   so.jobs = o.jobs;
   so.run = setup->options;
+  if (!o.log_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(o.log_dir, ec);
+    if (ec || !std::filesystem::is_directory(o.log_dir)) {
+      print_error("--log-dir " + o.log_dir + ": cannot create the directory (" + ec.message() +
+                  ")");
+      return kError;
+    }
+    so.log_dir = o.log_dir;
+  }
   if (o.run.backend != "kinematic") {
     setup->backend.reset();  // built to check the options; each run builds its own
     const RunCliOptions ro = o.run;
@@ -145,6 +157,8 @@ Action register_sim(CLI::App& app, const GlobalOptions& g) {
       ->check(CLI::Range(0, 1000000));
   app.add_option("--time-limit", o->run.time_limit, "Seconds per run (default: the scenario's)");
   app.add_option("--csv", o->csv, "Write one line per run to this CSV file");
+  app.add_option("--log-dir", o->log_dir,
+                 "Write each run's event log to DIR/run_<i>.jsonl (created if needed)");
   app.add_option("--backend", o->run.backend,
                  "kinematic (fast, 2-D) or mujoco (the legged A1; minutes a run)")
       ->capture_default_str();

@@ -110,9 +110,16 @@ struct Executive::Impl {
   // Target bookkeeping for plan.front().
   double arrived_at = -1;  // time of arrival at the target, -1 when not there
   double spin_start = -1;  // exploration: time the look-around began
-  /// Instances refused for the current step, with where they were refused
-  /// (one that moves away from there is eligible again).
-  std::vector<std::pair<std::string, Point>> rejected;
+  /// An instance refused for the current step: where and when.
+  struct Rejection {
+    std::string id;
+    Point at;
+    double time = 0;
+  };
+  /// Instances refused for the current step (one that moves away from where it was refused, or
+  /// is seen again after it, is eligible again, up to kMaxRejections refusals a step).
+  std::vector<Rejection> rejected;
+  static constexpr int kMaxRejections = 3;
 
   // Navigation.
   std::vector<Point> path;
@@ -253,16 +260,24 @@ struct Executive::Impl {
     return places;
   }
 
-  /// Whether instance `id` was refused for this step and has not moved since.
+  /// Whether instance `id` was refused for this step and has neither moved nor been seen since
+  /// (or was refused kMaxRejections times).
   bool is_rejected(const std::string& id) const {
     const KnownInstance* k = ex.knowledge_.find(id);
-    for (const auto& [rid, at] : rejected)
-      if (rid == id && (!k || world::distance(k->position, at) < 0.5)) return true;
-    return false;
+    int n = 0;
+    bool holds = false;
+    for (const Rejection& r : rejected) {
+      if (r.id != id) continue;
+      ++n;
+      if (!k) return true;
+      const bool seen_since = !k->missing && k->last_seen > r.time;
+      if (world::distance(k->position, r.at) < 0.5 && !seen_since) holds = true;
+    }
+    return holds || n >= kMaxRejections;
   }
   void reject(const std::string& id) {
     const KnownInstance* k = ex.knowledge_.find(id);
-    rejected.push_back({id, k ? k->position : Point{kInf, kInf}});
+    rejected.push_back({id, k ? k->position : Point{kInf, kInf}, now()});
   }
 
   bool reroute_from_scratch(const std::string& why) {
@@ -686,8 +701,14 @@ struct Executive::Impl {
     if (d <= stop) {
       if (t.kind == StepTarget::Kind::kExplore && spin_start >= 0) {
         cmd.yaw_rate = 0.8 * ex.opt_.max_yaw_rate;
-      } else if (d > 1e-3) {
-        face(std::atan2(t.point.y - x.y, t.point.x - x.x));
+      } else {
+        // Face the object where it was last seen (a map instance keeps the map's position,
+        // and the object may stand beside it), else the target point.
+        Point look = t.point;
+        if (t.kind == StepTarget::Kind::kInstance)
+          if (const KnownInstance* k = ex.knowledge_.find(t.id); k && !std::isnan(k->seen_at.x))
+            look = k->seen_at;
+        if (world::distance(look, x) > 1e-3) face(std::atan2(look.y - x.y, look.x - x.x));
       }
       best_goal_dist = kInf;
       last_progress = now();
@@ -732,7 +753,8 @@ struct Executive::Impl {
     // Progress watch, on the length of the path still to go (a route may lead away from its
     // target for a while, e.g. along a corridor to the stairs).
     double remaining = path.size() > 1 ? world::distance(x, path[1]) : d;
-    for (std::size_t i = 2; i < path.size(); ++i) remaining += world::distance(path[i - 1], path[i]);
+    for (std::size_t i = 2; i < path.size(); ++i)
+      remaining += world::distance(path[i - 1], path[i]);
     if (remaining < best_goal_dist - 0.2) best_goal_dist = remaining, last_progress = now();
     return cmd;
   }

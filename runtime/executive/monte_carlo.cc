@@ -110,7 +110,11 @@ std::vector<SimRun> monte_carlo(const MissionModel& mission, const backends::Sce
         else
           backend = std::make_unique<backends::KinematicBackend>(sc);
       }
-      EventLog log;
+      std::unique_ptr<EventLog> own_log =
+          options.log_dir.empty() ? std::make_unique<EventLog>()
+                                  : std::make_unique<EventLog>(options.log_dir + "/run_" +
+                                                               std::to_string(i) + ".jsonl");
+      EventLog& log = *own_log;
       log.set_keep(false);
       RunOptions ro = options.run;
       Executive ex(*own, *backend, log, ro);

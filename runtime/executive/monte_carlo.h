@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "runtime/backends/backend.h"
@@ -26,6 +27,9 @@ struct SimOptions {
   /// Builds the backend of one run on its varied scenario (called under a
   /// lock); empty: the kinematic backend.
   std::function<std::unique_ptr<backends::Backend>(const backends::Scenario&)> backend;
+  /// When set, run i writes its event log (docs/EVENTLOG.md) to
+  /// `log_dir/run_<i>.jsonl` (the directory must exist).
+  std::string log_dir;
 };
 
 /// One run of the series.

@@ -22,9 +22,11 @@ struct ScenarioRun {
   std::string log_path;
 };
 
-ScenarioRun run_scenario(const std::string& mission, const std::string& scenario, int cycles = 1) {
+ScenarioRun run_scenario(const std::string& mission, const std::string& scenario, int cycles = 1,
+                         const std::function<void(backends::Scenario&)>& change = {}) {
   std::string path = std::string(VRPC_SOURCE_DIR) + "/examples/scenarios/" + scenario + ".yaml";
   backends::Scenario sc = backends::load_scenario_or_throw(path);
+  if (change) change(sc);
   Diagnostics d;
   std::optional<MissionModel> m = MissionModel::load(testing::bundle_of(mission), sc.map_path, d);
   EXPECT_TRUE(m) << render_to_string(d);
@@ -142,6 +144,23 @@ TEST(Scenario, LabExplorationFindsWaterAndBagInAAndThePersonInB) {
   ASSERT_TRUE(c.verdict) << render_to_string(c.diags);
   EXPECT_TRUE(c.verdict->ok());
   EXPECT_TRUE(c.verdict->good_prefix);
+}
+
+TEST(Scenario, APatientBesideHerMapPlaceIsFacedAndFoundAgain) {
+  // The resting patient of ward E stands up to 0.9 m from where the map says (within her
+  // radius). At (15.9, 14.7) perception found her place empty on the way, the gate refused her,
+  // and when the look-around in E saw her again she stayed refused: infeasible (before 2026-12-12
+  // session 4). Near (15.5, 14.2), in a Monte Carlo world, the robot had stopped by the map's
+  // point facing it with her out of view; it now faces where she was seen.
+  for (const world::Point at : {world::Point{15.5, 14.2}, world::Point{15.9, 14.7}}) {
+    ScenarioRun r =
+        run_scenario("hospital_large", "hospital_large", 1, [&](backends::Scenario& sc) {
+          for (backends::SimInstance& si : sc.instances)
+            if (si.id == "patient_2") si.position = at;
+        });
+    EXPECT_EQ(r.outcome.kind, OutcomeKind::kCompleted)
+        << "patient at (" << at.x << ", " << at.y << "): " << r.outcome.reason;
+  }
 }
 
 TEST(Scenario, BusyCorridorCompletesAroundWalkingPeople) {
