@@ -110,15 +110,20 @@ struct Executive::Impl {
   // Target bookkeeping for plan.front().
   double arrived_at = -1;  // time of arrival at the target, -1 when not there
   double spin_start = -1;  // exploration: time the look-around began
-  /// An instance refused for the current step: where and when.
+  /// An instance refused for the current step: where, when, and whether because it was not
+  /// seen at its place (rather than because it could not be reached).
   struct Rejection {
     std::string id;
     Point at;
     double time = 0;
+    bool unseen = true;
   };
-  /// Instances refused for the current step (one that moves away from where it was refused, or
-  /// is seen again after it, is eligible again, up to kMaxRejections refusals a step).
+  /// Instances refused for the current step. One that moves away from where it was refused is
+  /// eligible again; so is one refused unseen and seen again since.
   std::vector<Rejection> rejected;
+  /// Refusals of each instance since the NBA state last changed (they outlive re-routes, which
+  /// start new steps): after kMaxRejections an instance stays refused until the next transition.
+  std::map<std::string, int> refusals;
   static constexpr int kMaxRejections = 3;
 
   // Navigation.
@@ -263,21 +268,22 @@ struct Executive::Impl {
   /// Whether instance `id` was refused for this step and has neither moved nor been seen since
   /// (or was refused kMaxRejections times).
   bool is_rejected(const std::string& id) const {
+    if (auto it = refusals.find(id); it != refusals.end() && it->second >= kMaxRejections)
+      return true;
     const KnownInstance* k = ex.knowledge_.find(id);
-    int n = 0;
-    bool holds = false;
     for (const Rejection& r : rejected) {
       if (r.id != id) continue;
-      ++n;
       if (!k) return true;
-      const bool seen_since = !k->missing && k->last_seen > r.time;
-      if (world::distance(k->position, r.at) < 0.5 && !seen_since) holds = true;
+      const bool seen_since = r.unseen && !k->missing && k->last_seen > r.time;
+      if (world::distance(k->position, r.at) < 0.5 && !seen_since) return true;
     }
-    return holds || n >= kMaxRejections;
+    return false;
   }
-  void reject(const std::string& id) {
+  /// Refuses instance `id` for the current step; `unseen`: because it was not seen at its place.
+  void reject(const std::string& id, bool unseen = true) {
     const KnownInstance* k = ex.knowledge_.find(id);
-    rejected.push_back({id, k ? k->position : Point{kInf, kInf}, now()});
+    rejected.push_back({id, k ? k->position : Point{kInf, kInf}, now(), unseen});
+    ++refusals[id];
   }
 
   bool reroute_from_scratch(const std::string& why) {
@@ -347,6 +353,7 @@ struct Executive::Impl {
               {"at", xy(pos())},
               {"planned", planned}};
     q = to;
+    refusals.clear();
     ++out.transitions;
     if (mission.accepting(q)) {
       ++out.accepting_visits;
@@ -905,7 +912,7 @@ Outcome Executive::run() {
     if ((m.no_path_since >= 0 && t - m.no_path_since > 8.0) || t - m.last_progress > 25.0) {
       const StepTarget& tg = m.plan.front().target;
       m.emit("blocked", {{"target", m.target_json(tg)}, {"at", xy(x)}});
-      if (tg.kind == StepTarget::Kind::kInstance) m.reject(tg.id);
+      if (tg.kind == StepTarget::Kind::kInstance) m.reject(tg.id, false);
       if (tg.kind == StepTarget::Kind::kExplore) knowledge_.mark_searched(tg.region);
       if (tg.prop < 0 || !m.choose_next("gate", "the target cannot be reached")) {
         if (!m.finished)
