@@ -163,6 +163,24 @@ TEST(Scenario, APatientBesideHerMapPlaceIsFacedAndFoundAgain) {
   }
 }
 
+TEST(Scenario, ANurseBehindABlockedDoorIsNotRetriedForever) {
+  // A bin (r 0.2 m) stands in the door of room A: the nurse inside can be seen past it but the
+  // robot (footprint r 0.35 m) cannot get through. The run must end with a negative answer, not
+  // wander until the time limit (before 2026-12-12 session 4's refusal rules it did: refused as
+  // unreachable, seen again, retried, ... timeout at 400 s).
+  ScenarioRun r = run_scenario("hospital", "hospital_paper", 1, [](backends::Scenario& sc) {
+    backends::SimInstance bin;
+    bin.id = "door_bin";
+    bin.object_class = "can";
+    bin.position = {3.0, 2.75};
+    bin.shape = backends::Shape::cylinder(0.2, 0.6);
+    sc.instances.push_back(bin);
+  });
+  EXPECT_NE(r.outcome.kind, OutcomeKind::kCompleted) << r.outcome.reason;
+  EXPECT_NE(r.outcome.kind, OutcomeKind::kTimeout) << r.outcome.reason;
+  EXPECT_LT(r.outcome.time, 300) << r.outcome.reason;
+}
+
 TEST(Scenario, BusyCorridorCompletesAroundWalkingPeople) {
   ScenarioRun r = run_scenario("hospital", "hospital_busy");
   EXPECT_EQ(r.outcome.kind, OutcomeKind::kCompleted) << r.outcome.reason;
