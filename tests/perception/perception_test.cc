@@ -248,49 +248,40 @@ TEST(Perception, LowScoresEmptyBoxesAndDuplicatesAreDropped) {
 namespace vrpc::perception {
 namespace {
 
-TEST(Perception, AThinObjectsLooseBoxPicksTheObjectNotTheWallBehind) {
-  // A bottle (r 4 cm) 2 m ahead of a camera 0.3 m up, a wall 0.4 m behind it; the detector's box
-  // is three times as wide as the bottle (a trained detector's boxes are not tight), so the wall
-  // has more points in the box than the bottle.
+/// A bottle (r 4 cm, 25 cm high) `distance` ahead of a camera 0.3 m up, a wall 0.4 m behind
+/// it, seen with its box widened to `widths` bottle widths and its centre moved `shift` bottle
+/// widths aside (a trained detector's boxes are neither tight nor centred); the observation's
+/// error from the bottle's true place.
+double bottle_error(double distance, int widths, double shift, int raise) {
   SyntheticScene scene;
-  scene.cylinders.push_back({"water", {2.0, 0.0}, 0.04, 0.0, 0.25});
-  scene.boxes.push_back({"", {2.4, -3, 0}, {2.6, 3, 2.5}});
-  const Frame rendered = render(scene, camera_pose({0, 0, 0.3}, 0.0, 0.0), 0);
-  ASSERT_EQ(rendered.boxes.size(), 1u);
-  Frame f = rendered;
+  scene.cylinders.push_back({"water", {distance, 0.0}, 0.04, 0.0, 0.25});
+  scene.boxes.push_back({"", {distance + 0.4, -3, 0}, {distance + 0.6, 3, 2.5}});
+  Frame f = render(scene, camera_pose({0, 0, 0.3}, 0.0, 0.0), 0);
+  EXPECT_EQ(f.boxes.size(), 1u);
+  if (f.boxes.size() != 1) return 1e9;
   DetectionBox& b = f.boxes[0];
   const int w = b.x1 - b.x0;
-  b.x0 -= w, b.x1 += w;
-  b.y0 -= 4;
+  const int c = (b.x0 + b.x1) / 2 + static_cast<int>(shift * w);
+  b.x0 = c - widths * w / 2, b.x1 = c + widths * w / 2;
+  b.y0 -= raise;
   Perception p;
   const PerceptionResult r = p.process(f);
-  ASSERT_EQ(r.observations.size(), 1u);
-  EXPECT_LT((r.observations[0].raw_position.head<2>() - Eigen::Vector2d(2.0, 0.0)).norm(), 0.08);
+  EXPECT_EQ(r.observations.size(), 1u);
+  if (r.observations.size() != 1) return 1e9;
+  return (r.observations[0].raw_position.head<2>() - Eigen::Vector2d(distance, 0.0)).norm();
+}
+
+TEST(Perception, AThinObjectsLooseBoxPicksTheObjectNotTheWallBehind) {
+  // 2 m ahead, the box three bottles wide: the wall has more points in the box than the bottle.
+  EXPECT_LT(bottle_error(2.0, 3, 0.0, 4), 0.08);
 }
 
 TEST(Perception, AThinObjectsBoxOffCentreStillPicksTheObject) {
-  // The bottle of the test above, 1.2 m ahead, a wall 0.4 m behind it; the box is four bottles
-  // wide and shifted by 3/4 of the bottle's width, so that the bottle fills under a third of its
-  // central window: the wall has more central points. The bottle stands in front: it is the
-  // object.
-  for (int side : {-1, 1}) {
-    SyntheticScene scene;
-    scene.cylinders.push_back({"water", {1.2, 0.0}, 0.04, 0.0, 0.25});
-    scene.boxes.push_back({"", {1.6, -3, 0}, {1.8, 3, 2.5}});
-    const Frame rendered = render(scene, camera_pose({0, 0, 0.3}, 0.0, 0.0), 0);
-    ASSERT_EQ(rendered.boxes.size(), 1u);
-    Frame f = rendered;
-    DetectionBox& b = f.boxes[0];
-    const int w = b.x1 - b.x0;
-    const int c = (b.x0 + b.x1) / 2 + side * w * 3 / 4;  // the box's centre, off the bottle
-    b.x0 = c - 2 * w, b.x1 = c + 2 * w;
-    b.y0 -= 6;
-    Perception p;
-    const PerceptionResult r = p.process(f);
-    ASSERT_EQ(r.observations.size(), 1u) << "side " << side;
-    EXPECT_LT((r.observations[0].raw_position.head<2>() - Eigen::Vector2d(1.2, 0.0)).norm(), 0.08)
-        << "side " << side;
-  }
+  // 1.2 m ahead, the box four bottles wide and shifted by 3/4 of the bottle's width, so that the
+  // bottle fills under a third of its central window: the wall has more central points. The
+  // bottle stands in front: it is the object.
+  EXPECT_LT(bottle_error(1.2, 4, -0.75, 6), 0.08);
+  EXPECT_LT(bottle_error(1.2, 4, 0.75, 6), 0.08);
 }
 
 }  // namespace
