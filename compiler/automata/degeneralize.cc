@@ -47,8 +47,6 @@ std::vector<Marks> implied_sets(const Tgba& a, const SccInfo& info) {
   return add;
 }
 
-}  // namespace
-
 /// Optional inputs and outputs of degen_core.
 struct DegenIo {
   /// With `count`, only counts the states built per SCC (count[c]) and
@@ -167,6 +165,8 @@ Nba two_pass(const Tgba& a, const SccInfo& info, const std::vector<Marks>& impli
   }
   return degen_core(a, info, implied, order, orders, {.count = count, .entry = &internal});
 }
+
+}  // namespace
 
 Nba degeneralize(const Tgba& a, const std::vector<unsigned>& order_in) {
   SccInfo info = compute_sccs(a);

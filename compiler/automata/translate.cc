@@ -377,34 +377,32 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
     // Direct simulation per order; reverse simulation (the costlier one)
     // once, on the automaton kept.
     std::vector<Nba> tried;  // degeneralizations already reduced
-    for (const auto& o : orders) {
-      Nba d = degeneralize(t, o);
-      // An order giving the same automaton as an earlier one gives the
-      // same reduced automaton, which cannot be strictly smaller.
-      if (std::any_of(tried.begin(), tried.end(),
-                      [&](const Nba& x) { return same_structure(x, d); }))
-        continue;
-      tried.push_back(d);
+    // A degeneralization equal to an earlier one gives the same reduced
+    // automaton, which cannot be strictly smaller.
+    auto tried_before = [&](const Nba& d) {
+      return std::any_of(tried.begin(), tried.end(),
+                         [&](const Nba& x) { return same_structure(x, d); });
+    };
+    // Reduces d and keeps it when smaller than b (states, then edges).
+    auto keep_if_smaller = [&](const Nba& d) {
       Nba c = reduce_ba(d, false);
       if (first || c.num_states() < b.num_states() ||
           (c.num_states() == b.num_states() && c.num_edges() < b.num_edges()))
         b = std::move(c);
       first = false;
+    };
+    for (const auto& o : orders) {
+      Nba d = degeneralize(t, o);
+      if (tried_before(d)) continue;
+      tried.push_back(d);
+      keep_if_smaller(d);
       if (b.num_states() <= t.num_states()) break;  // as small as the TGBA: good enough
     }
     // Each accepting SCC with its own order (the global orders above tie
     // the SCCs together, and above 3 sets try only two orders).
-    if (b.num_states() > t.num_states() && t.num_states() > 1 && t.num_states() <= 64) {
-      if (std::optional<Nba> d = degeneralize_per_scc(t)) {
-        if (std::none_of(tried.begin(), tried.end(),
-                         [&](const Nba& x) { return same_structure(x, *d); })) {
-          Nba c = reduce_ba(*d, false);
-          if (c.num_states() < b.num_states() ||
-              (c.num_states() == b.num_states() && c.num_edges() < b.num_edges()))
-            b = std::move(c);
-        }
-      }
-    }
+    if (b.num_states() > t.num_states() && t.num_states() > 1 && t.num_states() <= 64)
+      if (std::optional<Nba> d = degeneralize_per_scc(t); d && !tried_before(*d))
+        keep_if_smaller(*d);
     if (reverse && b.num_states() > 1 && b.num_states() <= kReverseMax)
       b = reduce_ba(b, true, true);
     // Large automata here are products of independent obligations (like
