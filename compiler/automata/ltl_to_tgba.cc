@@ -1,6 +1,9 @@
 #include "compiler/automata/ltl_to_tgba.h"
 
+#include <algorithm>
+#include <array>
 #include <cassert>
+#include <cstdint>
 #include <deque>
 #include <stdexcept>
 #include <unordered_map>
@@ -18,7 +21,7 @@ namespace {
 using ltl::Formula;
 using ltl::Op;
 
-using Cube = std::vector<std::pair<int, bool>>;  // (var, positive)
+using Cube = IsopCube;
 
 /// Minato–Morreale irredundant sum of products of the interval [lo, hi]
 /// (lo <= f <= hi). The recursion is memoized on (lo, hi), since sub-BDDs
@@ -127,6 +130,151 @@ class Isop {
   std::vector<bdd> keep_;  // keeps the keys' nodes alive
 };
 
+/// The same Minato–Morreale recursion as Isop, on truth tables, for
+/// functions of at most kMaxVars variables (most expansions: the cubes are
+/// then found without a BDD operation). The variable split at each step is
+/// the first in BDD order that either bound depends on, as in Isop, and the
+/// sub-intervals are the same, so the cover is the same, cube for cube and
+/// in the same order.
+class TruthIsop {
+ public:
+  static constexpr int kMaxVars = 10;
+
+  /// Appends the irredundant cover of `f` to `cover` and returns true, or
+  /// returns false (nothing appended) when `f` depends on more than
+  /// kMaxVars variables. `positive_from` as for Isop::run.
+  bool run(const bdd& f, int positive_from, std::vector<Cube>& cover) {
+    vars_.clear();
+    // (BuDDy gives false as the support of a constant.)
+    for (bdd s = bdd_support(f); s != bddtrue && s != bddfalse; s = bdd_high(s)) {
+      if (vars_.size() == kMaxVars) return false;
+      vars_.push_back(bdd_var(s));  // the support cube lists them by level
+    }
+    k_ = static_cast<int>(vars_.size());
+    words_ = k_ <= 6 ? 1 : 1 << (k_ - 6);
+    positive_from_ = positive_from;
+    memo_.clear();
+    Table t;
+    fill(f, t);
+    Cube prefix;
+    Table r;
+    compute(t, t, prefix, cover, r);
+    return true;
+  }
+
+ private:
+  using Word = std::uint64_t;
+  using Table = std::array<Word, std::size_t{1} << (kMaxVars - 6)>;
+
+  // Variable i < 6 within a word: the bits where it is 1.
+  static constexpr Word kMask[6] = {0xAAAAAAAAAAAAAAAAull, 0xCCCCCCCCCCCCCCCCull,
+                                    0xF0F0F0F0F0F0F0F0ull, 0xFF00FF00FF00FF00ull,
+                                    0xFFFF0000FFFF0000ull, 0xFFFFFFFF00000000ull};
+
+  // Tables of fewer than 6 variables repeat their 2^k bits over the word,
+  // so that constants and cofactors need no special case.
+  void var_table(int i, Table& t) const {
+    for (int w = 0; w < words_; ++w)
+      t[w] = i < 6 ? kMask[i] : ((w >> (i - 6)) & 1 ? ~Word{0} : Word{0});
+  }
+
+  void fill(const bdd& f, Table& t) {
+    if (f == bddfalse || f == bddtrue) {
+      const Word v = f == bddtrue ? ~Word{0} : Word{0};
+      for (int w = 0; w < words_; ++w) t[w] = v;
+      return;
+    }
+    for (const auto& [id, table] : memo_)
+      if (id == f.id()) {
+        t = table;
+        return;
+      }
+    const int v = bdd_var(f);
+    const int i = static_cast<int>(std::find(vars_.begin(), vars_.end(), v) - vars_.begin());
+    Table lo, hi, x;
+    fill(bdd_low(f), lo);
+    fill(bdd_high(f), hi);
+    var_table(i, x);
+    for (int w = 0; w < words_; ++w) t[w] = (x[w] & hi[w]) | (~x[w] & lo[w]);
+    memo_.emplace_back(f.id(), t);
+  }
+
+  void cofactors(const Table& t, int i, Table& c0, Table& c1) const {
+    if (i < 6) {
+      const int sh = 1 << i;
+      for (int w = 0; w < words_; ++w) {
+        const Word lo = t[w] & ~kMask[i], hi = t[w] & kMask[i];
+        c0[w] = lo | (lo << sh);
+        c1[w] = hi | (hi >> sh);
+      }
+      return;
+    }
+    const int stride = 1 << (i - 6);
+    for (int w = 0; w < words_; ++w) {
+      const int base = w & ~stride;
+      c0[w] = t[base];
+      c1[w] = t[base | stride];
+    }
+  }
+
+  bool depends(const Table& t, int i) const {
+    if (i < 6) {
+      for (int w = 0; w < words_; ++w)
+        if (((t[w] & kMask[i]) >> (1 << i)) != (t[w] & ~kMask[i])) return true;
+      return false;
+    }
+    const int stride = 1 << (i - 6);
+    for (int w = 0; w < words_; ++w)
+      if (!(w & stride) && t[w] != t[w | stride]) return true;
+    return false;
+  }
+
+  bool is_const(const Table& t, Word v) const {
+    for (int w = 0; w < words_; ++w)
+      if (t[w] != v) return false;
+    return true;
+  }
+
+  void compute(const Table& lo, const Table& hi, Cube& prefix, std::vector<Cube>& cover,
+               Table& r) {
+    if (is_const(lo, 0)) {
+      for (int w = 0; w < words_; ++w) r[w] = 0;
+      return;
+    }
+    if (is_const(hi, ~Word{0})) {
+      for (int w = 0; w < words_; ++w) r[w] = ~Word{0};
+      cover.push_back(prefix);
+      return;
+    }
+    int i = 0;
+    while (!depends(lo, i) && !depends(hi, i)) ++i;
+    const int var = vars_[i];
+    const bool unate = var >= positive_from_;
+    Table l0, l1, h0, h1, sub_lo, sub_hi, r0, r1, rs;
+    cofactors(lo, i, l0, l1);
+    cofactors(hi, i, h0, h1);
+    prefix.emplace_back(var, false);
+    for (int w = 0; w < words_; ++w) sub_lo[w] = unate ? 0 : l0[w] & ~h1[w];
+    compute(sub_lo, h0, prefix, cover, r0);
+    prefix.back().second = true;
+    for (int w = 0; w < words_; ++w) sub_lo[w] = l1[w] & ~h0[w];
+    compute(sub_lo, h1, prefix, cover, r1);
+    prefix.pop_back();
+    for (int w = 0; w < words_; ++w) {
+      sub_lo[w] = (unate ? l0[w] : l0[w] & ~r0[w]) | (l1[w] & ~r1[w]);
+      sub_hi[w] = unate ? h0[w] : h0[w] & h1[w];
+    }
+    compute(sub_lo, sub_hi, prefix, cover, rs);
+    Table x;
+    var_table(i, x);
+    for (int w = 0; w < words_; ++w) r[w] = (x[w] & r1[w]) | (~x[w] & r0[w]) | rs[w];
+  }
+
+  int k_ = 0, words_ = 1, positive_from_ = INT32_MAX;
+  std::vector<int> vars_;
+  std::vector<std::pair<int, Table>> memo_;  // BDD node -> table, for fill
+};
+
 /// The Isop memo shared by every translation.
 Isop& shared_isop() {
   static Isop* isop = new Isop();
@@ -160,7 +308,8 @@ class Translator {
       Formula sf = state_formula_[s];
       bdd expansion = tr(sf);
       std::vector<Cube> cubes;
-      shared_isop().run(expansion, expansion, base_, cubes);
+      if (!truth_isop_.run(expansion, base_, cubes))
+        shared_isop().run(expansion, expansion, base_, cubes);
       for (const Cube& c : cubes) {
         bdd guard = bddtrue;
         std::vector<Formula> next;
@@ -282,7 +431,13 @@ class Translator {
         r = tr(f[0]) | (next_var(f) & promise_var(f[0]));
         break;
       case Op::kG:
-        r = tr(f[0]) & next_var(f);
+        // G F a: the next state G F a implies F a, so postponing a needs
+        // only the promise (no state for F a beside it), as in Spot's
+        // translation.
+        if (f[0].kind() == Op::kF)
+          r = (tr(f[0][0]) | promise_var(f[0][0])) & next_var(f);
+        else
+          r = tr(f[0]) & next_var(f);
         break;
       case Op::kAnd:
         r = bddtrue;
@@ -312,6 +467,7 @@ class Translator {
   }
 
   bool simplify_states_;
+  TruthIsop truth_isop_;
   std::vector<Formula>* deferred_;
   Formula root_;
   std::vector<Formula> aps_;
@@ -335,6 +491,15 @@ Tgba ltl_to_tgba(Formula f, bool simplify_states) {
 Tgba ltl_to_tgba(Formula f, bool simplify_states, std::vector<Formula>& state_formulas) {
   ensure_bdd_init();
   return Translator(f, simplify_states, &state_formulas).run();
+}
+
+std::vector<IsopCube> irredundant_cover(const bdd& f, int positive_from, bool truth_tables) {
+  ensure_bdd_init();
+  std::vector<IsopCube> cover;
+  TruthIsop tt;
+  if (!truth_tables || !tt.run(f, positive_from, cover))
+    shared_isop().run(f, f, positive_from, cover);
+  return cover;
 }
 
 void resolve_deferred_names(std::vector<std::string>& names,

@@ -44,4 +44,15 @@ Tgba ltl_to_tgba(ltl::Formula f, bool merge_states, std::vector<ltl::Formula>& s
 void resolve_deferred_names(std::vector<std::string>& names,
                             const std::vector<ltl::Formula>& state_formulas);
 
+/// A cube of an irredundant cover: (BDD variable, positive) literals.
+using IsopCube = std::vector<std::pair<int, bool>>;
+
+/// The Minato–Morreale irredundant sum of products of `f`, as the tableau
+/// computes its edges: on truth tables when `f` depends on at most 10
+/// variables and `truth_tables` is set, else on BDDs (both give the same
+/// cubes in the same order). `f` must be positive unate in the variables
+/// from `positive_from` on.
+std::vector<IsopCube> irredundant_cover(const bdd& f, int positive_from = 1 << 30,
+                                        bool truth_tables = true);
+
 }  // namespace vrpc::automata
