@@ -1,8 +1,8 @@
 #include "compiler/automata/bdd_dict.h"
 
 #include <stdexcept>
-#include <unordered_map>
 
+#include "compiler/common/flat_map.h"
 #include "compiler/ltl/print.h"
 
 namespace vrpc::automata {
@@ -10,7 +10,7 @@ namespace vrpc::automata {
 namespace {
 
 struct Dict {
-  std::unordered_map<ltl::Formula, int> var_of;
+  FlatMap<int> var_of{64};  // proposition id -> variable
   std::vector<ltl::Formula> ap_of;
 };
 
@@ -40,12 +40,11 @@ int bdd_var(ltl::Formula ap) {
   if (!ap || ap.kind() != ltl::Op::kAp) throw std::invalid_argument("bdd_var: not a proposition");
   ensure_bdd_init();
   Dict& d = dict();
-  auto it = d.var_of.find(ap);
-  if (it != d.var_of.end()) return it->second;
+  if (const int* v = d.var_of.find(ap.id())) return *v;
   int v = static_cast<int>(d.ap_of.size());
   if (v >= bdd_varnum()) bdd_extvarnum(std::max(8, bdd_varnum()));
   d.ap_of.push_back(ap);
-  d.var_of.emplace(ap, v);
+  d.var_of.try_emplace(ap.id(), v);
   return v;
 }
 

@@ -53,7 +53,8 @@ LetterSet LetterSpace::letters(const bdd& guard) {
   const int root = guard.id();
   auto known = [&](int r) { return r <= 1 || memoized(r) != nullptr; };
   auto value = [&](int r) { return r == 0 ? LetterSet{} : r == 1 ? all_ : *memoized(r); };
-  std::vector<int> stack{root};
+  std::vector<int>& stack = stack_;
+  stack.assign(1, root);
   while (!stack.empty()) {
     const int r = stack.back();
     if (known(r)) {

@@ -70,6 +70,7 @@ class LetterSpace {
   // allocation per node, unlike a hash map).
   std::vector<int> memo_nodes_;
   std::vector<LetterSet> memo_letters_;
+  std::vector<int> stack_;  ///< letters()'s work stack, kept between calls
 };
 
 }  // namespace vrpc::automata

@@ -6,11 +6,11 @@
 #include <cstdint>
 #include <deque>
 #include <stdexcept>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "compiler/automata/bdd_dict.h"
+#include "compiler/common/flat_map.h"
 #include "compiler/ltl/print.h"
 #include "compiler/ltl/simplify.h"
 
@@ -29,11 +29,7 @@ using Cube = IsopCube;
 /// tree with a prefix stack (no cover is copied).
 class Isop {
  public:
-  Isop() {
-    // Sized once for the largest memo: no rehash during a translation.
-    memo_.reserve(kMaxMemo + 1);
-    keep_.reserve(2 * (kMaxMemo + 1));
-  }
+  Isop() : index_(kMaxMemo + 1) {}
 
   /// Appends to `cover` cubes whose disjunction lies in [lo, hi]. `hi` must
   /// be positive unate in the variables from `positive_from` on (as the
@@ -43,15 +39,9 @@ class Isop {
     positive_from_ = positive_from;
     // The cover depends only on the BDDs (cubes are over variable indices),
     // so the memo is shared by all translations; it is dropped when large.
-    if (memo_.size() > kMaxMemo) {
-      keep_.clear();
-      if (memo_.bucket_count() > 4 * (kMaxMemo + 1)) {
-        // A large translation grew the table: start again from the usual size.
-        memo_ = {};
-        memo_.reserve(kMaxMemo + 1);
-      } else {
-        memo_.clear();
-      }
+    if (entries_.size() > kMaxMemo) {
+      entries_.clear();
+      index_.clear(kMaxMemo + 1);
     }
     compute(lo, hi);
     Cube prefix;
@@ -59,27 +49,30 @@ class Isop {
   }
 
  private:
-  using Key = std::pair<int, int>;
-  struct KeyHash {
-    std::size_t operator()(const Key& p) const noexcept {
-      return (static_cast<std::size_t>(p.first) << 32) ^ static_cast<std::size_t>(p.second);
-    }
-  };
   struct Entry {
+    bdd lo, hi;  // the key, kept alive so that its node ids stay valid
     bdd result;
     int var = 0;
     bdd lo0, hi0, lo1, hi1, los, his;  // the three sub-intervals
   };
 
+  static std::uint64_t key(const bdd& lo, const bdd& hi) {
+    return (std::uint64_t{static_cast<std::uint32_t>(lo.id())} << 32) |
+           static_cast<std::uint32_t>(hi.id());
+  }
+
   bdd compute(const bdd& lo, const bdd& hi) {
     if (lo == bddfalse) return bddfalse;
     if (hi == bddtrue) return bddtrue;
-    // The entry is filled in place (references into an unordered_map stay
-    // valid while the recursion inserts); sub-intervals are strictly lower
-    // in the BDDs, so the recursion never meets this unfinished entry.
-    auto [it, inserted] = memo_.try_emplace(Key(lo.id(), hi.id()));
-    if (!inserted) return it->second.result;
-    Entry& e = it->second;
+    // The entry is filled in place (a deque does not move its elements when
+    // the recursion appends); sub-intervals are strictly lower in the BDDs,
+    // so the recursion never meets this unfinished entry.
+    const auto at = static_cast<std::uint32_t>(entries_.size());
+    auto [slot, inserted] = index_.try_emplace(key(lo, hi), at);
+    if (!inserted) return entries_[*slot].result;
+    Entry& e = entries_.emplace_back();
+    e.lo = lo;
+    e.hi = hi;
     int vl = lo == bddtrue ? INT32_MAX : bdd_var2level(bdd_var(lo));
     int vh = hi == bddfalse ? INT32_MAX : bdd_var2level(bdd_var(hi));
     int level = std::min(vl, vh);
@@ -99,8 +92,6 @@ class Isop {
     e.his = unate ? h0 : h0 & h1;
     bdd rs = compute(e.los, e.his);
     e.result = bdd_ite(bdd_ithvar(e.var), r1, r0) | rs;
-    keep_.push_back(lo);
-    keep_.push_back(hi);
     return e.result;
   }
 
@@ -110,7 +101,7 @@ class Isop {
       cover.push_back(prefix);
       return;
     }
-    const Entry& e = memo_.at(Key(lo.id(), hi.id()));
+    const Entry& e = entries_[*index_.find(key(lo, hi))];
     prefix.emplace_back(e.var, false);
     emit(e.lo0, e.hi0, prefix, cover);
     prefix.back().second = true;
@@ -126,8 +117,8 @@ class Isop {
   // translation and its inner translations needs far fewer entries.
   static constexpr std::size_t kMaxMemo = 1 << 12;
   int positive_from_ = INT32_MAX;
-  std::unordered_map<Key, Entry, KeyHash> memo_;
-  std::vector<bdd> keep_;  // keeps the keys' nodes alive
+  FlatMap<std::uint32_t> index_;  // (lo, hi) node ids -> entry
+  std::deque<Entry> entries_;
 };
 
 /// The same Minato–Morreale recursion as Isop, on truth tables, for
@@ -157,6 +148,10 @@ class TruthIsop {
     Table t;
     fill(f, t);
     Cube prefix;
+    if (words_ == 1) {
+      compute1(t[0], t[0], prefix, cover);
+      return true;
+    }
     Table r;
     compute(t, t, prefix, cover, r);
     return true;
@@ -270,6 +265,35 @@ class TruthIsop {
     for (int w = 0; w < words_; ++w) r[w] = (x[w] & r1[w]) | (~x[w] & r0[w]) | rs[w];
   }
 
+  // compute() on one word (at most 6 variables, the usual case).
+  Word compute1(Word lo, Word hi, Cube& prefix, std::vector<Cube>& cover) {
+    if (lo == 0) return 0;
+    if (hi == ~Word{0}) {
+      cover.push_back(prefix);
+      return ~Word{0};
+    }
+    int i = 0;
+    auto depends1 = [](Word t, int v) {
+      return ((t & kMask[v]) >> (1 << v)) != (t & ~kMask[v]);
+    };
+    while (!depends1(lo, i) && !depends1(hi, i)) ++i;
+    const int sh = 1 << i;
+    const Word m = kMask[i];
+    auto c0 = [&](Word t) { return (t & ~m) | ((t & ~m) << sh); };
+    auto c1 = [&](Word t) { return (t & m) | ((t & m) >> sh); };
+    const Word l0 = c0(lo), l1 = c1(lo), h0 = c0(hi), h1 = c1(hi);
+    const int var = vars_[i];
+    const bool unate = var >= positive_from_;
+    prefix.emplace_back(var, false);
+    const Word r0 = compute1(unate ? 0 : l0 & ~h1, h0, prefix, cover);
+    prefix.back().second = true;
+    const Word r1 = compute1(l1 & ~h0, h1, prefix, cover);
+    prefix.pop_back();
+    const Word rs = compute1((unate ? l0 : l0 & ~r0) | (l1 & ~r1), unate ? h0 : h0 & h1,
+                             prefix, cover);
+    return (m & r1) | (~m & r0) | rs;
+  }
+
   int k_ = 0, words_ = 1, positive_from_ = INT32_MAX;
   std::vector<int> vars_;
   std::vector<std::pair<int, Table>> memo_;  // BDD node -> table, for fill
@@ -355,14 +379,14 @@ class Translator {
   };
 
   StateId state_of(Tgba& t, Formula f, std::deque<StateId>& todo) {
-    auto it = state_id_.find(f);
-    if (it != state_id_.end()) return it->second;
+    if (const StateId* s = state_id_.find(f.id())) return *s;
     // Symbolic merge: formulas with the same expansion have the same edges
     // and marks, hence the same language.
     int key = simplify_states_ ? tr(f).id() : -1 - static_cast<int>(state_formula_.size());
-    if (auto jt = state_of_tr_.find(key); jt != state_of_tr_.end()) {
-      state_id_.emplace(f, jt->second);
-      return jt->second;
+    if (const StateId* merged = state_of_tr_.find(static_cast<std::uint32_t>(key))) {
+      const StateId m = *merged;
+      state_id_.try_emplace(f.id(), m);
+      return m;
     }
     StateId s = t.add_state();
     if (deferred_) {
@@ -371,8 +395,8 @@ class Translator {
     } else {
       t.names.push_back(ltl::to_string(f));
     }
-    state_id_.emplace(f, s);
-    state_of_tr_.emplace(key, s);
+    state_id_.try_emplace(f.id(), s);
+    state_of_tr_.try_emplace(static_cast<std::uint32_t>(key), s);
     state_formula_.push_back(f);
     todo.push_back(s);
     return s;
@@ -386,28 +410,25 @@ class Translator {
   }
 
   bdd next_var(Formula f) {
-    auto it = next_.find(f);
-    if (it != next_.end()) return bdd_ithvar(it->second);
+    if (const int* v = next_.find(f.id())) return bdd_ithvar(*v);
     int v = new_scratch({false, f, 0});
-    next_.emplace(f, v);
+    next_.try_emplace(f.id(), v);
     return bdd_ithvar(v);
   }
 
   bdd promise_var(Formula f) {
-    auto it = promise_.find(f);
-    if (it != promise_.end()) return bdd_ithvar(it->second);
+    if (const int* v = promise_.find(f.id())) return bdd_ithvar(*v);
     if (promises_.size() >= 64)
       throw std::length_error("LTL translation: more than 64 eventualities in " +
                               ltl::to_string(root_));
     int v = new_scratch({true, f, static_cast<unsigned>(promises_.size())});
     promises_.push_back(f);
-    promise_.emplace(f, v);
+    promise_.try_emplace(f.id(), v);
     return bdd_ithvar(v);
   }
 
   bdd tr(Formula f) {
-    auto it = tr_.find(f);
-    if (it != tr_.end()) return it->second;
+    if (const bdd* r = tr_.find(f.id())) return *r;
     bdd r;
     switch (f.kind()) {
       case Op::kTrue:
@@ -462,7 +483,7 @@ class Translator {
       default:
         throw std::invalid_argument("ltl_to_tgba: formula not in NNF: " + ltl::to_string(f));
     }
-    tr_.emplace(f, r);
+    tr_.try_emplace(f.id(), r);
     return r;
   }
 
@@ -473,11 +494,13 @@ class Translator {
   std::vector<Formula> aps_;
   int base_ = 0;
   std::vector<Scratch> scratch_;
-  std::unordered_map<Formula, int> next_, promise_;
+  // Keyed by formula ids (state_of_tr_ by the expansion's BDD id; the
+  // keys of unmerged states are negative, kept as 32-bit patterns).
+  FlatMap<int> next_, promise_;
   std::vector<Formula> promises_;
-  std::unordered_map<Formula, bdd> tr_;
-  std::unordered_map<Formula, StateId> state_id_;
-  std::unordered_map<int, StateId> state_of_tr_;  // expansion BDD id -> state
+  FlatMap<bdd> tr_{16};
+  FlatMap<StateId> state_id_{16};
+  FlatMap<StateId> state_of_tr_{16};  // expansion BDD id -> state
   std::vector<Formula> state_formula_;
 };
 

@@ -40,11 +40,16 @@ std::optional<Simulation> explicit_simulation(const std::vector<std::vector<Tgba
   if (!space) return std::nullopt;
   const unsigned words = space->words();
   const Marks kmask = k >= 64 ? ~Marks{0} : (Marks{1} << k) - 1;
-  std::vector<std::vector<LetterSet>> mask(n);
+  // The letters of every edge, state after state (edge j of s at first[s] + j).
+  std::vector<std::uint32_t> first(n + 1, 0);
   for (std::size_t s = 0; s < n; ++s)
-    for (const TgbaEdge& e : succ[s]) mask[s].push_back(space->letters(e.guard));
+    first[s + 1] = first[s] + static_cast<std::uint32_t>(succ[s].size());
+  std::vector<LetterSet> mask;
+  mask.reserve(first[n]);
+  for (std::size_t s = 0; s < n; ++s)
+    for (const TgbaEdge& e : succ[s]) mask.push_back(space->letters(e.guard));
   // rel[s * n + t]: t simulates s.
-  std::vector<char> rel(n * n, 1), next(n * n);
+  std::vector<char> rel(n * n, 1);
   auto simulates = [&](std::size_t s, std::size_t t) {
     if (!label.empty() && (label[s] & ~label[t]) != 0) return false;
     for (std::size_t i = 0; i < succ[s].size(); ++i) {
@@ -54,18 +59,33 @@ std::optional<Simulation> explicit_simulation(const std::vector<std::vector<Tgba
       for (std::size_t j = 0; j < succ[t].size(); ++j) {
         const TgbaEdge& o = succ[t][j];
         if ((acc & ~o.acc) != 0 || !rel[e.dst * n + o.dst]) continue;
-        for (unsigned w = 0; w < words; ++w) cover[w] |= mask[t][j][w];
+        for (unsigned w = 0; w < words; ++w) cover[w] |= mask[first[t] + j][w];
       }
-      if (!space->subset(mask[s][i], cover)) return false;
+      if (!space->subset(mask[first[s] + i], cover)) return false;
     }
     return true;
   };
-  for (;;) {
-    for (std::size_t s = 0; s < n; ++s)
+  // Refined in place (a pair is dropped only when it fails against a
+  // relation containing the greatest simulation, so in-place removal
+  // reaches the same fixpoint); after the first pass, only the pairs of
+  // states with a successor whose row changed are tested again.
+  std::vector<char> dirty(n, 1), next_dirty(n);
+  for (bool first_pass = true;; first_pass = false) {
+    std::fill(next_dirty.begin(), next_dirty.end(), 0);
+    bool changed = false;
+    for (std::size_t s = 0; s < n; ++s) {
+      bool need = first_pass;
+      for (std::size_t i = 0; i < succ[s].size() && !need; ++i) need = dirty[succ[s][i].dst];
+      if (!need) continue;
       for (std::size_t t = 0; t < n; ++t)
-        next[s * n + t] = s == t || (rel[s * n + t] && simulates(s, t));
-    if (next == rel) break;
-    rel.swap(next);
+        if (t != s && rel[s * n + t] && !simulates(s, t)) {
+          rel[s * n + t] = 0;
+          next_dirty[s] = 1;
+          changed = true;
+        }
+    }
+    if (!changed) break;
+    dirty.swap(next_dirty);
   }
   Simulation res;
   res.cls.assign(n, 0);

@@ -61,6 +61,8 @@ SccInfo compute_sccs(const Tgba& a) {
     std::size_t next;
   };
   std::vector<Frame> call;
+  stack.reserve(n);
+  call.reserve(n);
   int counter = 0;
   if (n == 0) return info;
   auto push = [&](StateId s) {
@@ -113,20 +115,32 @@ Tgba scc_filter(const Tgba& a) {
   // useful[c]: component c can reach an accepting component. Components are
   // numbered in reverse topological order, so successors come first.
   std::vector<bool> useful(info.count, false), accepting(info.count, false);
-  std::vector<std::vector<StateId>> members(info.count);
+  // The reachable states grouped by component (a counting sort).
+  std::vector<std::uint32_t> start(info.count + 1, 0);
   for (StateId s = 0; s < a.num_states(); ++s)
-    if (info.scc_of[s] >= 0) members[info.scc_of[s]].push_back(s);
+    if (info.scc_of[s] >= 0) ++start[info.scc_of[s] + 1];
+  for (int c = 0; c < info.count; ++c) start[c + 1] += start[c];
+  std::vector<StateId> members(start[info.count]);
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for (StateId s = 0; s < a.num_states(); ++s)
+      if (info.scc_of[s] >= 0) members[fill[info.scc_of[s]]++] = s;
+  }
   for (int c = 0; c < info.count; ++c) {
     accepting[c] = info.has_cycle[c] && (info.marks[c] & all) == all;
     bool u = accepting[c];
-    for (StateId s : members[c])
-      for (const TgbaEdge& e : a.out[s])
-        if (info.scc_of[e.dst] != c && useful[info.scc_of[e.dst]]) u = true;
+    for (std::uint32_t k = start[c]; k < start[c + 1] && !u; ++k)
+      for (const TgbaEdge& e : a.out[members[k]])
+        if (info.scc_of[e.dst] != c && useful[info.scc_of[e.dst]]) {
+          u = true;
+          break;
+        }
     useful[c] = u;
   }
   Tgba r;
   r.aps = a.aps;
   r.num_sets = a.num_sets;
+  r.out.reserve(members.size());
   std::vector<StateId> map(a.num_states(), UINT32_MAX);
   // Keep the original order of the kept states (deterministic output).
   for (StateId s = 0; s < a.num_states(); ++s)

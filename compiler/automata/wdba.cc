@@ -9,6 +9,7 @@
 #include "compiler/automata/bdd_dict.h"
 #include "compiler/automata/letter_set.h"
 #include "compiler/automata/tgba.h"
+#include "compiler/common/flat_map.h"
 
 namespace vrpc::automata {
 
@@ -151,6 +152,36 @@ void weak_colors(const Adj& dadj, const std::vector<std::vector<StateId>>& sets,
   }
 }
 
+/// Dense ids of distinct vectors (the subsets of the subset construction,
+/// the signatures of Moore's refinement), in order of first appearance:
+/// a 64-bit hash of the vector, checked against the stored vector, with
+/// colliding hashes probing on. Cheaper than a std::map of vectors.
+template <class T>
+class VectorIds {
+ public:
+  /// The id of `v`, and whether it is new (then a copy is stored).
+  std::pair<std::uint32_t, bool> get(const std::vector<T>& v) {
+    std::uint64_t h = 0xCBF29CE484222325ull ^ v.size();
+    for (const T& x : v) h = (h ^ static_cast<std::uint64_t>(x)) * 0x100000001B3ull;
+    for (;; h = h * 0x9E3779B97F4A7C15ull + 1) {
+      if (h == FlatMap<std::uint32_t>::kEmpty) continue;
+      auto [slot, fresh] = ids_.try_emplace(h, static_cast<std::uint32_t>(store_.size()));
+      if (fresh) {
+        store_.push_back(v);
+        return {*slot, true};
+      }
+      if (store_[*slot] == v) return {*slot, false};
+    }
+  }
+  std::size_t size() const { return store_.size(); }
+  /// The stored vectors, by id.
+  const std::vector<std::vector<T>>& store() const { return store_; }
+
+ private:
+  FlatMap<std::uint32_t> ids_{64};
+  std::vector<std::vector<T>> store_;
+};
+
 /// minimize_wdba on explicit letter sets, when the guards of `a` depend on
 /// at most LetterSpace::kMaxVars variables: the same subsets in the same
 /// order, the same atoms, the same partition, hence the same automaton,
@@ -167,40 +198,42 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
   for (StateId q = 0; q < a.num_states(); ++q)
     for (const NbaEdge& e : a.out[q]) amask[q].push_back(space->letters(e.guard));
   // ---- subset construction ----
-  std::map<std::vector<StateId>, StateId> id;
-  std::vector<std::vector<StateId>> sets;
+  VectorIds<StateId> ids;
+  const std::vector<std::vector<StateId>>& sets = ids.store();
   std::vector<std::vector<std::pair<StateId, LetterSet>>> dout;  // sorted by destination
   std::deque<StateId> todo;
-  auto get = [&](std::vector<StateId> s) -> StateId {
-    auto [it, fresh] = id.emplace(s, 0);
+  auto get = [&](const std::vector<StateId>& s) -> StateId {
+    auto [id, fresh] = ids.get(s);
     if (fresh) {
-      it->second = static_cast<StateId>(sets.size());
-      sets.push_back(std::move(s));
       dout.emplace_back();
-      todo.push_back(it->second);
+      todo.push_back(id);
     }
-    return it->second;
+    return id;
   };
   const StateId initial = get({a.initial});
+  // Buffers reused from subset to subset.
+  std::vector<std::pair<StateId, const LetterSet*>> edges;
+  std::vector<LetterSet> atoms, seen_guards, next;
+  std::vector<StateId> succ;
   while (!todo.empty()) {
     if (sets.size() > max_states) return std::optional<Nba>{};
     const StateId p = todo.front();
     todo.pop_front();
-    std::vector<std::pair<StateId, const LetterSet*>> edges;
+    edges.clear();
     for (StateId q : sets[p])
       for (std::size_t j = 0; j < a.out[q].size(); ++j)
         edges.emplace_back(a.out[q][j].dst, &amask[q][j]);
-    std::vector<LetterSet> atoms;
+    atoms.clear();
     LetterSet any{};
     for (const auto& e : edges)
       for (unsigned w = 0; w < words; ++w) any[w] |= (*e.second)[w];
     if (!space->empty(any)) atoms.push_back(any);
-    std::vector<LetterSet> seen_guards;
+    seen_guards.clear();
     for (const auto& e : edges) {
       const LetterSet& g = *e.second;
       if (std::find(seen_guards.begin(), seen_guards.end(), g) != seen_guards.end()) continue;
       seen_guards.push_back(g);
-      std::vector<LetterSet> next;
+      next.clear();
       for (const LetterSet& at : atoms) {
         LetterSet in{}, out{};
         for (unsigned w = 0; w < words; ++w) {
@@ -210,15 +243,15 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
         if (!space->empty(in)) next.push_back(in);
         if (!space->empty(out)) next.push_back(out);
       }
-      atoms = std::move(next);
+      atoms.swap(next);
     }
     for (const LetterSet& at : atoms) {
-      std::vector<StateId> succ;
+      succ.clear();
       for (const auto& e : edges)
         if (space->intersects(*e.second, at)) succ.push_back(e.first);
       std::sort(succ.begin(), succ.end());
       succ.erase(std::unique(succ.begin(), succ.end()), succ.end());
-      const StateId t = get(std::move(succ));
+      const StateId t = get(succ);
       auto& es = dout[p];
       auto it = std::lower_bound(es.begin(), es.end(), t,
                                  [](const auto& e, StateId d) { return e.first < d; });
@@ -258,10 +291,10 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
     }
   }
   const unsigned letters = space->num_letters();
+  std::vector<std::size_t> ncls(n, 0);
+  std::vector<long> sig(letters + 1);
   for (;;) {
-    std::map<std::vector<long>, std::size_t> of_sig;
-    std::vector<std::size_t> ncls(n, 0);
-    std::vector<long> sig(letters + 1);
+    VectorIds<long> of_sig;
     for (StateId p = 0; p < n; ++p) {
       if (!useful[p]) continue;
       std::fill(sig.begin(), sig.end(), -1);
@@ -273,12 +306,11 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
             sig[64 * w + static_cast<unsigned>(__builtin_ctzll(bits))] =
                 static_cast<long>(cls[dst]);
       }
-      auto [it, fresh] = of_sig.emplace(sig, of_sig.size());
-      ncls[p] = it->second;
+      ncls[p] = of_sig.get(sig).first;
     }
     const std::size_t nnum = of_sig.size();
     const bool stable = nnum == num;
-    cls = std::move(ncls);
+    cls.swap(ncls);
     num = nnum;
     if (stable) break;
   }

@@ -8,7 +8,9 @@
 #include <mutex>
 #include <stdexcept>
 #include <unordered_map>
-#include <unordered_set>
+#include <vector>
+
+#include "compiler/common/flat_map.h"
 
 namespace vrpc::ltl {
 
@@ -40,14 +42,55 @@ std::size_t hash_of(Op op, const std::vector<const Node*>& kids, const Propositi
   return h;
 }
 
-struct NodeHash {
-  using is_transparent = void;
-  std::size_t operator()(const Node* n) const { return n->hash; }
-};
-struct NodeEq {
-  bool operator()(const Node* a, const Node* b) const {
-    return a->op == b->op && a->prop == b->prop && a->kids == b->kids;
+bool same_node(const Node* a, const Node* b) {
+  return a->hash == b->hash && a->op == b->op && a->prop == b->prop && a->kids == b->kids;
+}
+
+/// The set of interned nodes: open addressing on their hashes (linear
+/// probing, power-of-two size, at most half full), cheaper than a node-based
+/// std::unordered_set on the interning path of every formula built.
+class NodeTable {
+ public:
+  explicit NodeTable(std::size_t capacity) : slots_(capacity, nullptr) { set_shift(); }
+
+  /// The interned node equal to `probe`, or null.
+  const Node* find(const Node& probe) const {
+    for (std::size_t i = home(probe.hash); slots_[i]; i = (i + 1) & mask())
+      if (same_node(slots_[i], &probe)) return slots_[i];
+    return nullptr;
   }
+
+  /// Adds `n` (not present).
+  void insert(const Node* n) {
+    if (2 * (size_ + 1) > slots_.size()) {
+      std::vector<const Node*> old(2 * slots_.size(), nullptr);
+      old.swap(slots_);
+      set_shift();
+      for (const Node* m : old)
+        if (m) place(m);
+    }
+    place(n);
+    ++size_;
+  }
+
+ private:
+  std::size_t mask() const { return slots_.size() - 1; }
+  // Fibonacci hashing: the top bits of hash * 2^64/phi.
+  std::size_t home(std::size_t hash) const {
+    return static_cast<std::size_t>((hash * 0x9E3779B97F4A7C15ull) >> shift_);
+  }
+  void set_shift() {
+    shift_ = 64;
+    for (std::size_t c = slots_.size(); c > 1; c >>= 1) --shift_;
+  }
+  void place(const Node* n) {
+    std::size_t i = home(n->hash);
+    while (slots_[i]) i = (i + 1) & mask();
+    slots_[i] = n;
+  }
+  std::vector<const Node*> slots_;
+  std::size_t size_ = 0;
+  int shift_ = 64;
 };
 
 }  // namespace
@@ -57,14 +100,13 @@ struct NodeEq {
 struct Factory {
   std::mutex mu;
   std::deque<Node> nodes;
-  std::unordered_set<const Node*, NodeHash, NodeEq> table;
+  NodeTable table{1 << 16};
   std::deque<Proposition> props;
   // (class, binding node) -> proposition; binding null for plain names.
   std::unordered_map<std::string, std::vector<Proposition*>> by_name;
 
-  // Sized for tens of thousands of formulas, so that interning rarely
-  // rehashes the table in the middle of a translation.
-  Factory() { table.reserve(1 << 15); }
+  // The table is sized for tens of thousands of formulas, so that
+  // interning rarely grows it in the middle of a translation.
 
   static Factory& get() {
     static Factory* f = new Factory();  // intentionally leaked: formulas outlive statics
@@ -74,8 +116,7 @@ struct Factory {
   Formula intern(Op op, std::vector<const Node*> kids, const Proposition* prop) {
     Node probe{op, 0, hash_of(op, kids, prop), std::move(kids), prop};
     std::lock_guard<std::mutex> lock(mu);
-    auto it = table.find(&probe);
-    if (it != table.end()) return Formula(*it);
+    if (const Node* found = table.find(probe)) return Formula(found);
     probe.id = static_cast<std::uint32_t>(nodes.size());
     nodes.push_back(std::move(probe));
     Node* n = &nodes.back();
@@ -425,17 +466,19 @@ std::vector<const Proposition*> all_propositions() {
 
 std::vector<Formula> atomic_propositions(Formula f) {
   std::vector<Formula> out;
-  std::unordered_set<const Node*> seen;
-  // Depth-first, left to right.
-  std::function<void(Formula)> walk = [&](Formula g) {
-    if (!seen.insert(g.node()).second) return;
+  FlatMap<bool> seen(32);
+  // Depth-first, left to right (children pushed in reverse), each node once.
+  std::vector<Formula> stack{f};
+  while (!stack.empty()) {
+    Formula g = stack.back();
+    stack.pop_back();
+    if (!seen.try_emplace(g.id()).second) continue;
     if (g.kind() == Op::kAp) {
       out.push_back(g);
-      return;
+      continue;
     }
-    for (std::size_t i = 0; i < g.size(); ++i) walk(g[i]);
-  };
-  walk(f);
+    for (std::size_t i = g.size(); i-- > 0;) stack.push_back(g[i]);
+  }
   return out;
 }
 

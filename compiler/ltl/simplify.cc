@@ -1,9 +1,11 @@
 #include "compiler/ltl/simplify.h"
 
 #include <algorithm>
-#include <unordered_map>
+#include <cstdint>
 #include <utility>
 #include <vector>
+
+#include "compiler/common/flat_map.h"
 
 namespace vrpc::ltl {
 
@@ -11,24 +13,13 @@ namespace {
 
 using F = Formula;
 
-struct PairHash {
-  std::size_t operator()(const std::pair<std::uint32_t, std::uint32_t>& p) const noexcept {
-    return (static_cast<std::size_t>(p.first) << 32) ^ p.second;
-  }
-};
-
-/// Memo tables; thread_local so concurrent translations do not race.
+/// Memo tables, keyed by formula ids (pairs of ids for implications);
+/// thread_local so concurrent translations do not race.
 struct Memo {
-  // Sized once, so that the first simplifications of new formulas rarely
-  // rehash a table.
-  Memo() {
-    pos.reserve(1 << 12);
-    neg.reserve(1 << 12);
-    simp.reserve(1 << 12);
-    imp.reserve(1 << 14);
-  }
-  std::unordered_map<Formula, Formula> pos, neg, simp;
-  std::unordered_map<std::pair<std::uint32_t, std::uint32_t>, bool, PairHash> imp;
+  // Small to start with (they grow with the formulas seen): a large table
+  // spreads the first lookups of new formulas over more cache lines.
+  FlatMap<Formula> pos{1 << 9}, neg{1 << 9}, simp{1 << 9};
+  FlatMap<bool> imp{1 << 10};
 };
 
 /// The SimplifyOptions of the running simplify() call.
@@ -43,7 +34,7 @@ F nnf_rec(F f, bool negated);
 
 F nnf_rec(F f, bool neg) {
   auto& table = neg ? memo().neg : memo().pos;
-  if (auto it = table.find(f); it != table.end()) return it->second;
+  if (const F* r = table.find(f.id())) return *r;
   F r;
   switch (f.kind()) {
     case Op::kTrue:
@@ -104,7 +95,7 @@ F nnf_rec(F f, bool neg) {
               : F::M(nnf_rec(f[0], false), nnf_rec(f[1], false));
       break;
   }
-  table.emplace(f, r);
+  table.try_emplace(f.id(), r);
   return r;
 }
 
@@ -196,10 +187,10 @@ bool imp(F f, F g) {
   if (f == g || f.is_ff() || g.is_tt()) return true;
   if (f.is_tt() || g.is_ff()) return false;
   if (f.is_literal() && g.is_literal()) return false;
-  auto key = std::make_pair(f.id(), g.id());
+  const std::uint64_t key = (std::uint64_t{f.id()} << 32) | g.id();
   auto& table = memo().imp;
-  if (auto it = table.find(key); it != table.end()) return it->second;
-  table.emplace(key, false);  // guards against cycles (none expected)
+  if (const bool* r = table.find(key)) return *r;
+  table.try_emplace(key, false);  // guards against cycles (none expected)
   bool r = imp_uncached(f, g);
   table[key] = r;
   return r;
@@ -695,7 +686,7 @@ F s_or(std::vector<F> kids) {
 
 F simp_rec(F f) {
   auto& table = memo().simp;
-  if (auto it = table.find(f); it != table.end()) return it->second;
+  if (const F* r = table.find(f.id())) return *r;
   F r;
   switch (f.kind()) {
     case Op::kTrue:
@@ -738,7 +729,7 @@ F simp_rec(F f) {
       r = f;
       break;  // not reached on NNF input
   }
-  table.emplace(f, r);
+  table.try_emplace(f.id(), r);
   return r;
 }
 
