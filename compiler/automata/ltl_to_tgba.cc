@@ -126,10 +126,12 @@ class Isop {
 /// then found without a BDD operation). The variable split at each step is
 /// the first in BDD order that either bound depends on, as in Isop, and the
 /// sub-intervals are the same, so the cover is the same, cube for cube and
-/// in the same order.
+/// in the same order. The first variable in BDD order is the table's most
+/// significant bit, so that the cofactors on it are the table's two halves:
+/// the tables halve at each level of the recursion.
 class TruthIsop {
  public:
-  static constexpr int kMaxVars = 10;
+  static constexpr int kMaxVars = 14;
 
   /// Appends the irredundant cover of `f` to `cover` and returns true, or
   /// returns false (nothing appended) when `f` depends on more than
@@ -142,161 +144,170 @@ class TruthIsop {
       vars_.push_back(bdd_var(s));  // the support cube lists them by level
     }
     k_ = static_cast<int>(vars_.size());
-    words_ = k_ <= 6 ? 1 : 1 << (k_ - 6);
     positive_from_ = positive_from;
-    memo_.clear();
-    Table t;
-    fill(f, t);
+    const std::size_t w = words(k_);
+    // The recursion's tables: a few per level, each half the one above.
+    arena_.assign(8 * (2 * w + 8), 0);
+    top_ = 0;
+    Word* t = alloc(k_);
+    fill(f, k_, t);
     Cube prefix;
-    if (words_ == 1) {
-      compute1(t[0], t[0], prefix, cover);
-      return true;
+    if (k_ <= 6) {
+      compute1(t[0], t[0], k_, prefix, cover);
+    } else {
+      Word* r = alloc(k_);
+      compute(t, t, k_, prefix, cover, r);
     }
-    Table r;
-    compute(t, t, prefix, cover, r);
     return true;
   }
 
  private:
   using Word = std::uint64_t;
-  using Table = std::array<Word, std::size_t{1} << (kMaxVars - 6)>;
 
-  // Variable i < 6 within a word: the bits where it is 1.
+  // Bit position i < 6 within a word: the bits where it is 1.
   static constexpr Word kMask[6] = {0xAAAAAAAAAAAAAAAAull, 0xCCCCCCCCCCCCCCCCull,
                                     0xF0F0F0F0F0F0F0F0ull, 0xFF00FF00FF00FF00ull,
                                     0xFFFF0000FFFF0000ull, 0xFFFFFFFF00000000ull};
 
-  // Tables of fewer than 6 variables repeat their 2^k bits over the word,
-  // so that constants and cofactors need no special case.
-  void var_table(int i, Table& t) const {
-    for (int w = 0; w < words_; ++w)
-      t[w] = i < 6 ? kMask[i] : ((w >> (i - 6)) & 1 ? ~Word{0} : Word{0});
+  // A table over the n lowest bit positions; below 6 positions it fills a
+  // word, its 2^n bits repeated, so that constants and cofactors need no
+  // special case.
+  static std::size_t words(int n) { return n <= 6 ? 1 : std::size_t{1} << (n - 6); }
+  Word* alloc(int n) {
+    Word* p = arena_.data() + top_;
+    top_ += words(n);
+    return p;
   }
+  // The variable at bit position p (the first in BDD order is at k - 1).
+  int var_at(int p) const { return vars_[k_ - 1 - p]; }
 
-  void fill(const bdd& f, Table& t) {
+  // Writes the table of `f` over the n lowest positions (f depends on no
+  // variable above them) into t.
+  void fill(const bdd& f, int n, Word* t) {
+    const std::size_t w = words(n);
     if (f == bddfalse || f == bddtrue) {
-      const Word v = f == bddtrue ? ~Word{0} : Word{0};
-      for (int w = 0; w < words_; ++w) t[w] = v;
+      std::fill(t, t + w, f == bddtrue ? ~Word{0} : Word{0});
       return;
     }
-    for (const auto& [id, table] : memo_)
-      if (id == f.id()) {
-        t = table;
-        return;
-      }
     const int v = bdd_var(f);
-    const int i = static_cast<int>(std::find(vars_.begin(), vars_.end(), v) - vars_.begin());
-    Table lo, hi, x;
-    fill(bdd_low(f), lo);
-    fill(bdd_high(f), hi);
-    var_table(i, x);
-    for (int w = 0; w < words_; ++w) t[w] = (x[w] & hi[w]) | (~x[w] & lo[w]);
-    memo_.emplace_back(f.id(), t);
-  }
-
-  void cofactors(const Table& t, int i, Table& c0, Table& c1) const {
-    if (i < 6) {
-      const int sh = 1 << i;
-      for (int w = 0; w < words_; ++w) {
-        const Word lo = t[w] & ~kMask[i], hi = t[w] & kMask[i];
-        c0[w] = lo | (lo << sh);
-        c1[w] = hi | (hi >> sh);
-      }
+    const int p = k_ - 1 - static_cast<int>(std::find(vars_.begin(), vars_.end(), v) - vars_.begin());
+    if (n <= 6) {
+      t[0] = word_of(f, n);
       return;
     }
-    const int stride = 1 << (i - 6);
-    for (int w = 0; w < words_; ++w) {
-      const int base = w & ~stride;
-      c0[w] = t[base];
-      c1[w] = t[base | stride];
+    const std::size_t half = w / 2;
+    if (p < n - 1) {  // f does not depend on position n - 1
+      fill(f, n - 1, t);
+      std::copy(t, t + half, t + half);
+      return;
     }
+    fill(bdd_low(f), n - 1, t);
+    fill(bdd_high(f), n - 1, t + half);
   }
 
-  bool depends(const Table& t, int i) const {
-    if (i < 6) {
-      for (int w = 0; w < words_; ++w)
-        if (((t[w] & kMask[i]) >> (1 << i)) != (t[w] & ~kMask[i])) return true;
-      return false;
-    }
-    const int stride = 1 << (i - 6);
-    for (int w = 0; w < words_; ++w)
-      if (!(w & stride) && t[w] != t[w | stride]) return true;
-    return false;
+  Word word_of(const bdd& f, int n) {
+    if (f == bddfalse) return 0;
+    if (f == bddtrue) return ~Word{0};
+    const int v = bdd_var(f);
+    const int p = k_ - 1 - static_cast<int>(std::find(vars_.begin(), vars_.end(), v) - vars_.begin());
+    (void)n;
+    return (kMask[p] & word_of(bdd_high(f), n)) | (~kMask[p] & word_of(bdd_low(f), n));
   }
 
-  bool is_const(const Table& t, Word v) const {
-    for (int w = 0; w < words_; ++w)
-      if (t[w] != v) return false;
+  static bool all(const Word* t, std::size_t w, Word v) {
+    for (std::size_t i = 0; i < w; ++i)
+      if (t[i] != v) return false;
     return true;
   }
 
-  void compute(const Table& lo, const Table& hi, Cube& prefix, std::vector<Cube>& cover,
-               Table& r) {
-    if (is_const(lo, 0)) {
-      for (int w = 0; w < words_; ++w) r[w] = 0;
+  // The recursion on tables of n > 6 positions; writes the cover's table
+  // into r (words(n) words).
+  void compute(const Word* lo, const Word* hi, int n, Cube& prefix, std::vector<Cube>& cover,
+               Word* r) {
+    const std::size_t w = words(n);
+    if (all(lo, w, 0)) {
+      std::fill(r, r + w, Word{0});
       return;
     }
-    if (is_const(hi, ~Word{0})) {
-      for (int w = 0; w < words_; ++w) r[w] = ~Word{0};
+    if (all(hi, w, ~Word{0})) {
+      std::fill(r, r + w, ~Word{0});
       cover.push_back(prefix);
       return;
     }
-    int i = 0;
-    while (!depends(lo, i) && !depends(hi, i)) ++i;
-    const int var = vars_[i];
-    const bool unate = var >= positive_from_;
-    Table l0, l1, h0, h1, sub_lo, sub_hi, r0, r1, rs;
-    cofactors(lo, i, l0, l1);
-    cofactors(hi, i, h0, h1);
-    prefix.emplace_back(var, false);
-    for (int w = 0; w < words_; ++w) sub_lo[w] = unate ? 0 : l0[w] & ~h1[w];
-    compute(sub_lo, h0, prefix, cover, r0);
-    prefix.back().second = true;
-    for (int w = 0; w < words_; ++w) sub_lo[w] = l1[w] & ~h0[w];
-    compute(sub_lo, h1, prefix, cover, r1);
-    prefix.pop_back();
-    for (int w = 0; w < words_; ++w) {
-      sub_lo[w] = (unate ? l0[w] : l0[w] & ~r0[w]) | (l1[w] & ~r1[w]);
-      sub_hi[w] = unate ? h0[w] : h0[w] & h1[w];
+    const std::size_t half = w / 2;
+    const Word *l0 = lo, *l1 = lo + half, *h0 = hi, *h1 = hi + half;
+    if (std::equal(l0, l0 + half, l1) && std::equal(h0, h0 + half, h1)) {
+      // Neither bound depends on the top position: the next one.
+      if (n - 1 <= 6)
+        r[0] = compute1(l0[0], h0[0], n - 1, prefix, cover);
+      else
+        compute(l0, h0, n - 1, prefix, cover, r);
+      std::copy(r, r + half, r + half);
+      return;
     }
-    compute(sub_lo, sub_hi, prefix, cover, rs);
-    Table x;
-    var_table(i, x);
-    for (int w = 0; w < words_; ++w) r[w] = (x[w] & r1[w]) | (~x[w] & r0[w]) | rs[w];
+    const int var = var_at(n - 1);
+    const bool unate = var >= positive_from_;
+    const std::size_t mark = top_;
+    Word *sub_lo = alloc(n - 1), *sub_hi = alloc(n - 1), *r0 = alloc(n - 1), *r1 = alloc(n - 1),
+         *rs = alloc(n - 1);
+    auto recurse = [&](const Word* a, const Word* b, Word* out) {
+      if (n - 1 <= 6)
+        out[0] = compute1(a[0], b[0], n - 1, prefix, cover);
+      else
+        compute(a, b, n - 1, prefix, cover, out);
+    };
+    prefix.emplace_back(var, false);
+    for (std::size_t i = 0; i < half; ++i) sub_lo[i] = unate ? 0 : l0[i] & ~h1[i];
+    recurse(sub_lo, h0, r0);
+    prefix.back().second = true;
+    for (std::size_t i = 0; i < half; ++i) sub_lo[i] = l1[i] & ~h0[i];
+    recurse(sub_lo, h1, r1);
+    prefix.pop_back();
+    for (std::size_t i = 0; i < half; ++i) {
+      sub_lo[i] = (unate ? l0[i] : l0[i] & ~r0[i]) | (l1[i] & ~r1[i]);
+      sub_hi[i] = unate ? h0[i] : h0[i] & h1[i];
+    }
+    recurse(sub_lo, sub_hi, rs);
+    for (std::size_t i = 0; i < half; ++i) {
+      r[i] = r0[i] | rs[i];
+      r[half + i] = r1[i] | rs[i];
+    }
+    top_ = mark;
   }
 
-  // compute() on one word (at most 6 variables, the usual case).
-  Word compute1(Word lo, Word hi, Cube& prefix, std::vector<Cube>& cover) {
+  // The recursion on one word: positions below n.
+  Word compute1(Word lo, Word hi, int n, Cube& prefix, std::vector<Cube>& cover) {
     if (lo == 0) return 0;
     if (hi == ~Word{0}) {
       cover.push_back(prefix);
       return ~Word{0};
     }
-    int i = 0;
-    auto depends1 = [](Word t, int v) {
-      return ((t & kMask[v]) >> (1 << v)) != (t & ~kMask[v]);
+    auto depends = [](Word t, int p) {
+      return ((t & kMask[p]) >> (1 << p)) != (t & ~kMask[p]);
     };
-    while (!depends1(lo, i) && !depends1(hi, i)) ++i;
-    const int sh = 1 << i;
-    const Word m = kMask[i];
+    int p = n - 1;
+    while (!depends(lo, p) && !depends(hi, p)) --p;
+    const int sh = 1 << p;
+    const Word m = kMask[p];
     auto c0 = [&](Word t) { return (t & ~m) | ((t & ~m) << sh); };
     auto c1 = [&](Word t) { return (t & m) | ((t & m) >> sh); };
     const Word l0 = c0(lo), l1 = c1(lo), h0 = c0(hi), h1 = c1(hi);
-    const int var = vars_[i];
+    const int var = var_at(p);
     const bool unate = var >= positive_from_;
     prefix.emplace_back(var, false);
-    const Word r0 = compute1(unate ? 0 : l0 & ~h1, h0, prefix, cover);
+    const Word r0 = compute1(unate ? 0 : l0 & ~h1, h0, p, prefix, cover);
     prefix.back().second = true;
-    const Word r1 = compute1(l1 & ~h0, h1, prefix, cover);
+    const Word r1 = compute1(l1 & ~h0, h1, p, prefix, cover);
     prefix.pop_back();
-    const Word rs = compute1((unate ? l0 : l0 & ~r0) | (l1 & ~r1), unate ? h0 : h0 & h1,
-                             prefix, cover);
+    const Word rs =
+        compute1((unate ? l0 : l0 & ~r0) | (l1 & ~r1), unate ? h0 : h0 & h1, p, prefix, cover);
     return (m & r1) | (~m & r0) | rs;
   }
 
-  int k_ = 0, words_ = 1, positive_from_ = INT32_MAX;
-  std::vector<int> vars_;
-  std::vector<std::pair<int, Table>> memo_;  // BDD node -> table, for fill
+  int k_ = 0, positive_from_ = INT32_MAX;
+  std::vector<int> vars_;  // the support, in BDD order
+  std::vector<Word> arena_;
+  std::size_t top_ = 0;
 };
 
 /// The Isop memo shared by every translation.

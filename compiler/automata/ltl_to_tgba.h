@@ -48,7 +48,7 @@ void resolve_deferred_names(std::vector<std::string>& names,
 using IsopCube = std::vector<std::pair<int, bool>>;
 
 /// The Minato–Morreale irredundant sum of products of `f`, as the tableau
-/// computes its edges: on truth tables when `f` depends on at most 10
+/// computes its edges: on truth tables when `f` depends on at most 14
 /// variables and `truth_tables` is set, else on BDDs (both give the same
 /// cubes in the same order). `f` must be positive unate in the variables
 /// from `positive_from` on.

@@ -28,7 +28,7 @@ bdd cover_bdd(const std::vector<IsopCube>& cover, std::size_t skip = SIZE_MAX) {
 /// A random function of `n` variables from `first` on, positive in those
 /// from `positive_from` on: a disjunction of random conjunctions of literals.
 bdd random_function(std::mt19937& rng, int first, int n, int positive_from) {
-  std::uniform_int_distribution<int> terms(1, 6), lits(1, 4), var(first, first + n - 1),
+  std::uniform_int_distribution<int> terms(1, 8), lits(1, 5), var(first, first + n - 1),
       coin(0, 1);
   bdd f = bddfalse;
   for (int t = terms(rng); t > 0; --t) {
@@ -45,11 +45,11 @@ bdd random_function(std::mt19937& rng, int first, int n, int positive_from) {
 TEST(IrredundantCover, TruthTablesGiveTheBddCubes) {
   ensure_bdd_init();
   const int first = 40;  // clear of the propositions other tests create
-  if (bdd_varnum() < first + 12) bdd_extvarnum(first + 12 - bdd_varnum());
+  if (bdd_varnum() < first + 16) bdd_extvarnum(first + 16 - bdd_varnum());
   std::mt19937 rng(20261218);
   int compared = 0;
-  for (int round = 0; round < 600; ++round) {
-    const int n = 1 + round % 12;  // 11 and 12 variables take the BDD path
+  for (int round = 0; round < 800; ++round) {
+    const int n = 1 + round % 16;  // 15 and 16 variables take the BDD path
     const int positive_from = first + n / 2;
     bdd f = random_function(rng, first, n, positive_from);
     std::vector<IsopCube> tt = irredundant_cover(f, positive_from, true);
@@ -58,9 +58,9 @@ TEST(IrredundantCover, TruthTablesGiveTheBddCubes) {
     ASSERT_TRUE(cover_bdd(tt) == f) << "round " << round;
     for (std::size_t i = 0; i < tt.size(); ++i)
       ASSERT_FALSE(cover_bdd(tt, i) == f) << "cube " << i << " redundant, round " << round;
-    compared += n <= 10;
+    compared += n <= 14;
   }
-  EXPECT_GT(compared, 450);
+  EXPECT_GT(compared, 650);
 }
 
 TEST(IrredundantCover, Constants) {
