@@ -209,11 +209,32 @@ Tgba quotient_states(const Tgba& a, const std::vector<std::size_t>& cls, std::si
 
 }  // namespace
 
-Tgba direct_simulation(const Tgba& a) {
+namespace {
+
+/// Whether the quotient below would be `a` itself: every state its own
+/// class (in order), no two edges of a state with the same destination and
+/// marks, and no edge dominated by another.
+bool quotient_is_identity(const Tgba& a, const Simulation& simres) {
   const std::size_t n = a.num_states();
-  if (n <= 1) return a;
+  if (simres.num_classes != n) return false;
+  for (std::size_t s = 0; s < n; ++s)
+    if (simres.cls[s] != s) return false;
+  for (const auto& edges : a.out)
+    for (const TgbaEdge& e : edges)
+      for (const TgbaEdge& o : edges) {
+        if (&o == &e) continue;
+        if (o.dst == e.dst && (o.acc == e.acc || (o.acc & e.acc) == e.acc)) return false;
+        if ((o.acc & e.acc) == e.acc && simres.sim[e.dst][o.dst]) return false;
+      }
+  return true;
+}
+
+Tgba direct_simulation_impl(const Tgba& a, Tgba* movable) {
+  const std::size_t n = a.num_states();
+  if (n <= 1) return movable ? std::move(*movable) : a;
   const unsigned k = a.num_sets;
   Simulation simres = compute_simulation(a.out, k, {}, 0);
+  if (movable && quotient_is_identity(a, simres)) return std::move(*movable);
   const std::vector<std::size_t>& cls = simres.cls;
   const std::vector<std::vector<bool>>& sim = simres.sim;
   const std::size_t num_classes = simres.num_classes;
@@ -241,6 +262,12 @@ Tgba direct_simulation(const Tgba& a) {
   }
   return r;
 }
+
+}  // namespace
+
+Tgba direct_simulation(const Tgba& a) { return direct_simulation_impl(a, nullptr); }
+
+Tgba direct_simulation(Tgba&& a) { return direct_simulation_impl(a, &a); }
 
 }  // namespace vrpc::automata
 

@@ -16,6 +16,8 @@ namespace vrpc::automata {
 /// of the marks, to a state simulating the destination (greatest fixpoint,
 /// computed by iterative signature refinement).
 Tgba direct_simulation(const Tgba& a);
+/// The same, reusing `a` when the quotient would change nothing.
+Tgba direct_simulation(Tgba&& a);
 
 /// Quotients `a` by reverse-simulation (co-simulation) equivalence: t
 /// co-simulates s when s initial implies t initial and every edge into s is

@@ -109,12 +109,23 @@ SccInfo compute_sccs(const Tgba& a) {
   return info;
 }
 
-Tgba scc_filter(const Tgba& a) {
-  SccInfo info = compute_sccs(a);
+namespace {
+
+/// What scc_filter keeps: the components reaching an accepting one, and
+/// which components are accepting.
+struct Usefulness {
+  SccInfo info;
+  std::vector<bool> useful, accepting;
+};
+
+Usefulness usefulness(const Tgba& a) {
+  Usefulness u{compute_sccs(a), {}, {}};
+  const SccInfo& info = u.info;
   const Marks all = a.all_sets();
   // useful[c]: component c can reach an accepting component. Components are
   // numbered in reverse topological order, so successors come first.
-  std::vector<bool> useful(info.count, false), accepting(info.count, false);
+  u.useful.assign(info.count, false);
+  u.accepting.assign(info.count, false);
   // The reachable states grouped by component (a counting sort).
   std::vector<std::uint32_t> start(info.count + 1, 0);
   for (StateId s = 0; s < a.num_states(); ++s)
@@ -127,24 +138,50 @@ Tgba scc_filter(const Tgba& a) {
       if (info.scc_of[s] >= 0) members[fill[info.scc_of[s]]++] = s;
   }
   for (int c = 0; c < info.count; ++c) {
-    accepting[c] = info.has_cycle[c] && (info.marks[c] & all) == all;
-    bool u = accepting[c];
-    for (std::uint32_t k = start[c]; k < start[c + 1] && !u; ++k)
+    u.accepting[c] = info.has_cycle[c] && (info.marks[c] & all) == all;
+    bool useful = u.accepting[c];
+    for (std::uint32_t k = start[c]; k < start[c + 1] && !useful; ++k)
       for (const TgbaEdge& e : a.out[members[k]])
-        if (info.scc_of[e.dst] != c && useful[info.scc_of[e.dst]]) {
-          u = true;
+        if (info.scc_of[e.dst] != c && u.useful[info.scc_of[e.dst]]) {
+          useful = true;
           break;
         }
-    useful[c] = u;
+    u.useful[c] = useful;
   }
+  return u;
+}
+
+/// Whether scc_filter would return `a` unchanged: every state reachable
+/// and useful, no mark outside an accepting component's own edges, and no
+/// two edges of a state with the same destination and marks.
+bool filter_is_identity(const Tgba& a, const Usefulness& u) {
+  const SccInfo& info = u.info;
+  for (StateId s = 0; s < a.num_states(); ++s) {
+    const int c = info.scc_of[s];
+    if (c < 0 || !u.useful[c]) return false;
+    const auto& edges = a.out[s];
+    for (std::size_t i = 0; i < edges.size(); ++i) {
+      const TgbaEdge& e = edges[i];
+      if (info.scc_of[e.dst] < 0 || !u.useful[info.scc_of[e.dst]]) return false;
+      if (e.acc != 0 && !(u.accepting[c] && info.scc_of[e.dst] == c)) return false;
+      if (e.guard == bddfalse) return false;
+      for (std::size_t j = 0; j < i; ++j)
+        if (edges[j].dst == e.dst && edges[j].acc == e.acc) return false;
+    }
+  }
+  return true;
+}
+
+Tgba filter(const Tgba& a, const Usefulness& u) {
+  const SccInfo& info = u.info;
   Tgba r;
   r.aps = a.aps;
   r.num_sets = a.num_sets;
-  r.out.reserve(members.size());
+  r.out.reserve(a.num_states());
   std::vector<StateId> map(a.num_states(), UINT32_MAX);
   // Keep the original order of the kept states (deterministic output).
   for (StateId s = 0; s < a.num_states(); ++s)
-    if (info.scc_of[s] >= 0 && useful[info.scc_of[s]]) {
+    if (info.scc_of[s] >= 0 && u.useful[info.scc_of[s]]) {
       map[s] = r.add_state();
       if (!a.names.empty()) r.names.push_back(a.names[s]);
     }
@@ -162,11 +199,21 @@ Tgba scc_filter(const Tgba& a) {
     r.out[map[s]].reserve(a.out[s].size());
     for (const TgbaEdge& e : a.out[s]) {
       if (map[e.dst] == UINT32_MAX) continue;
-      Marks m = (accepting[c] && info.scc_of[e.dst] == c) ? e.acc : 0;
+      Marks m = (u.accepting[c] && info.scc_of[e.dst] == c) ? e.acc : 0;
       r.add_edge(map[s], map[e.dst], e.guard, m);
     }
   }
   return r;
+}
+
+}  // namespace
+
+Tgba scc_filter(const Tgba& a) { return filter(a, usefulness(a)); }
+
+Tgba scc_filter(Tgba&& a) {
+  Usefulness u = usefulness(a);
+  if (filter_is_identity(a, u)) return std::move(a);
+  return filter(a, u);
 }
 
 }  // namespace vrpc::automata

@@ -58,6 +58,9 @@ Nba nba_of_state_based_tgba(const Tgba& a);
 /// accepting strongly connected component (Spot's `scc_filter`). The result
 /// has at least the initial state (with no edge when the language is empty).
 Tgba scc_filter(const Tgba& a);
+/// The same, reusing `a` when nothing is to be removed or cleared (the
+/// usual case in the reductions' repeated filtering).
+Tgba scc_filter(Tgba&& a);
 
 /// Strongly connected components of the states reachable from the initial
 /// state (iterative Tarjan): `scc_of[s]` is the component of s (or -1 if

@@ -81,10 +81,10 @@ Nba reduce_ba(const Nba& b, bool reverse = false, bool reduced = false) {
   for (int round = 0; round < 3; ++round) {
     std::size_t before = t.num_states();
     if (round > 0 || !reduced) {
-      t = scc_filter(t);
+      t = scc_filter(std::move(t));
       restore_state_based(t);
       remerge(t);
-      t = direct_simulation(t);
+      t = direct_simulation(std::move(t));
     }
     if (reverse) {
       // As a TGBA first: the quotient is usable when, after SCC filtering,
@@ -102,7 +102,7 @@ Nba reduce_ba(const Nba& b, bool reverse = false, bool reduced = false) {
     }
     if (t.num_states() == before) break;
   }
-  t = scc_filter(t);
+  t = scc_filter(std::move(t));
   restore_state_based(t);
   remerge(t);
   return nba_of_state_based_tgba(t);
@@ -348,10 +348,10 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
   std::vector<ltl::Formula> state_formulas;
   Tgba t = ltl_to_tgba(g, opts.simplify, state_formulas);
   if (opts.reduce) {
-    t = scc_filter(t);
-    if (t.num_states() > 1) t = scc_filter(direct_simulation(t));
+    t = scc_filter(std::move(t));
+    if (t.num_states() > 1) t = scc_filter(direct_simulation(std::move(t)));
   } else {
-    t = scc_filter(t);  // degeneralize needs marks confined to accepting SCCs
+    t = scc_filter(std::move(t));  // degeneralize needs marks confined to accepting SCCs
   }
   if (tgba_states) *tgba_states = t.num_states();
   Nba b;
