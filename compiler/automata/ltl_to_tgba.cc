@@ -29,7 +29,7 @@ using Cube = IsopCube;
 /// tree with a prefix stack (no cover is copied).
 class Isop {
  public:
-  Isop() : index_(kMaxMemo + 1) {}
+  Isop() : index_(64) {}  // grows with use: a large table costs its first translation page faults
 
   /// Appends to `cover` cubes whose disjunction lies in [lo, hi]. `hi` must
   /// be positive unate in the variables from `positive_from` on (as the
@@ -41,7 +41,7 @@ class Isop {
     // so the memo is shared by all translations; it is dropped when large.
     if (entries_.size() > kMaxMemo) {
       entries_.clear();
-      index_.clear(kMaxMemo + 1);
+      index_.clear(64);
     }
     compute(lo, hi);
     Cube prefix;
