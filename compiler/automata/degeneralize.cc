@@ -5,6 +5,8 @@
 #include <deque>
 #include <map>
 
+#include "compiler/common/flat_map.h"
+
 namespace vrpc::automata {
 
 namespace {
@@ -92,21 +94,23 @@ Nba degen_core(const Tgba& a, const SccInfo& info, const std::vector<Marks>& imp
     int c = info.scc_of[s];
     return info.has_cycle[c] && (info.marks[c] & all) == all;
   };
-  std::map<std::pair<StateId, unsigned>, StateId> id;
+  FlatMap<StateId> id(2 * a.num_states());  // (state << 32 | level) -> state of r
   std::vector<std::pair<StateId, unsigned>> of;
   std::vector<int> cached(a.num_states(), -1);
   std::deque<StateId> todo;
   auto get = [&](StateId q, unsigned lvl) {
-    auto [it, fresh] = id.emplace(std::make_pair(q, lvl), 0);
+    auto [slot, fresh] = id.try_emplace((std::uint64_t{q} << 32) | lvl, 0);
     if (fresh) {
-      it->second = r.add_state(lvl == k);
+      *slot = r.add_state(lvl == k);
+      const StateId created = *slot;
       of.emplace_back(q, lvl);
       if (count) ++(*count)[info.scc_of[q]];
       if (!a.names.empty() && !count) r.names.push_back(a.names[q] + " @" + std::to_string(lvl));
       if (cached[q] < 0) cached[q] = static_cast<int>(lvl);
-      todo.push_back(it->second);
+      todo.push_back(created);
+      return created;
     }
-    return it->second;
+    return *slot;
   };
   auto entry_level = [&](StateId d) -> unsigned {
     if (!accepting_scc(d)) return 0;
@@ -120,6 +124,7 @@ Nba degen_core(const Tgba& a, const SccInfo& info, const std::vector<Marks>& imp
     StateId s = todo.front();
     todo.pop_front();
     auto [q, lvl] = of[s];
+    if (!count) r.out[s].reserve(a.out[q].size());
     for (const TgbaEdge& e : a.out[q]) {
       unsigned next;
       if (info.scc_of[e.dst] != info.scc_of[q] || !accepting_scc(e.dst)) {

@@ -243,6 +243,7 @@ Tgba direct_simulation_impl(const Tgba& a, Tgba* movable) {
   std::vector<StateId> rep;
   Tgba r = quotient_states(a, cls, num_classes, rep);
   for (std::size_t c = 0; c < num_classes; ++c) {
+    r.out[c].reserve(a.out[rep[c]].size());
     for (const TgbaEdge& e : a.out[rep[c]])
       r.add_edge(static_cast<StateId>(c), static_cast<StateId>(cls[e.dst]), e.guard, e.acc);
     auto& edges = r.out[c];

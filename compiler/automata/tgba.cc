@@ -27,9 +27,11 @@ Tgba tgba_of_nba(const Nba& a) {
   t.initial = a.initial;
   t.out.resize(a.num_states());
   t.names = a.names;
-  for (StateId s = 0; s < a.num_states(); ++s)
+  for (StateId s = 0; s < a.num_states(); ++s) {
+    t.out[s].reserve(a.out[s].size());
     for (const NbaEdge& e : a.out[s])
       t.out[s].push_back(TgbaEdge{e.dst, e.guard, a.accepting[s] ? Marks{1} : 0});
+  }
   return t;
 }
 
@@ -44,8 +46,10 @@ Nba nba_of_state_based_tgba(const Tgba& a) {
     for (const TgbaEdge& e : a.out[s]) acc = acc || (e.acc & 1);
     n.add_state(acc);
   }
-  for (StateId s = 0; s < a.num_states(); ++s)
+  for (StateId s = 0; s < a.num_states(); ++s) {
+    n.out[s].reserve(a.out[s].size());
     for (const TgbaEdge& e : a.out[s]) n.add_edge(s, e.dst, e.guard);
+  }
   return n;
 }
 
@@ -53,16 +57,21 @@ SccInfo compute_sccs(const Tgba& a) {
   const std::size_t n = a.num_states();
   SccInfo info;
   info.scc_of.assign(n, -1);
-  std::vector<int> index(n, -1), low(n, 0);
-  std::vector<bool> on_stack(n, false);
-  std::vector<StateId> stack;
   struct Frame {
     StateId s;
     std::size_t next;
   };
-  std::vector<Frame> call;
-  stack.reserve(n);
-  call.reserve(n);
+  // Work arrays kept between calls (the reductions call this often, on
+  // small automata).
+  thread_local std::vector<int> index, low;
+  thread_local std::vector<char> on_stack;
+  thread_local std::vector<StateId> stack;
+  thread_local std::vector<Frame> call;
+  index.assign(n, -1);
+  low.assign(n, 0);
+  on_stack.assign(n, 0);
+  stack.clear();
+  call.clear();
   int counter = 0;
   if (n == 0) return info;
   auto push = [&](StateId s) {
