@@ -22,6 +22,8 @@ struct Node {
   std::vector<const Node*> kids;
   const Proposition* prop = nullptr;
   std::uint32_t length = 1;
+  std::uint64_t ap_mask = 0;  // bit (index % 64) of each proposition in the formula
+  bool has_constant = false;  // a true or false node in the formula
   // Syntactic classes.
   bool boolean = false, nnf = false, eventual = false, universal = false;
   bool safety = false, guarantee = false, obligation = false;
@@ -141,7 +143,13 @@ struct Factory {
       return std::all_of(n.kids.begin(), n.kids.end(), pred);
     };
     std::uint64_t len = 1;
-    for (const Node* k : n.kids) len += k->length;
+    for (const Node* k : n.kids) {
+      len += k->length;
+      n.ap_mask |= k->ap_mask;
+      n.has_constant = n.has_constant || k->has_constant;
+    }
+    if (n.op == Op::kAp) n.ap_mask |= std::uint64_t{1} << (n.prop->index % 64);
+    if (n.op == Op::kTrue || n.op == Op::kFalse) n.has_constant = true;
     n.length = static_cast<std::uint32_t>(std::min<std::uint64_t>(len, UINT32_MAX));
     const Node* a = n.kids.empty() ? nullptr : n.kids[0];
     const Node* b = n.kids.size() > 1 ? n.kids[1] : nullptr;
@@ -455,6 +463,8 @@ bool Formula::is_syntactic_safety() const { return node_->safety; }
 bool Formula::is_syntactic_guarantee() const { return node_->guarantee; }
 bool Formula::is_syntactic_obligation() const { return node_->obligation; }
 std::size_t Formula::length() const { return node_->length; }
+std::uint64_t Formula::ap_mask() const { return node_->ap_mask; }
+bool Formula::has_constant() const { return node_->has_constant; }
 
 std::vector<const Proposition*> all_propositions() {
   Factory& f = Factory::get();

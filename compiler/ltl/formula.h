@@ -111,6 +111,11 @@ class Formula {
   bool is_syntactic_obligation() const;
   /// Number of nodes in the formula tree (not DAG).
   std::size_t length() const;
+  /// A 64-bit summary of the propositions in the formula: bit (index % 64)
+  /// of each. Formulas with disjoint masks share no proposition.
+  std::uint64_t ap_mask() const;
+  /// Whether a `true` or `false` node occurs in the formula.
+  bool has_constant() const;
 
   friend bool operator==(Formula a, Formula b) { return a.node_ == b.node_; }
   friend bool operator!=(Formula a, Formula b) { return a.node_ != b.node_; }

@@ -18,8 +18,8 @@ using F = Formula;
 struct Memo {
   // Small to start with (they grow with the formulas seen): a large table
   // spreads the first lookups of new formulas over more cache lines.
-  FlatMap<Formula> pos{1 << 9}, neg{1 << 9}, simp{1 << 9};
-  FlatMap<bool> imp{1 << 10};
+  FlatMap<Formula> pos{1 << 11}, neg{1 << 11}, simp{1 << 11};
+  FlatMap<bool> imp{1 << 12};
 };
 
 /// The SimplifyOptions of the running simplify() call.
@@ -187,6 +187,10 @@ bool imp(F f, F g) {
   if (f == g || f.is_ff() || g.is_tt()) return true;
   if (f.is_tt() || g.is_ff()) return false;
   if (f.is_literal() && g.is_literal()) return false;
+  // Every rule recurses into subformulas, and a proof ends in a subformula
+  // common to both sides, a false one on the left or a true one on the
+  // right: without a shared proposition or a constant there is none.
+  if ((f.ap_mask() & g.ap_mask()) == 0 && !f.has_constant() && !g.has_constant()) return false;
   const std::uint64_t key = (std::uint64_t{f.id()} << 32) | g.id();
   auto& table = memo().imp;
   if (const bool* r = table.find(key)) return *r;
