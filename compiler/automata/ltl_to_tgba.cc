@@ -146,11 +146,12 @@ class TruthIsop {
     k_ = static_cast<int>(vars_.size());
     positive_from_ = positive_from;
     const std::size_t w = words(k_);
-    // The recursion's tables: a few per level, each half the one above.
-    arena_.assign(8 * (2 * w + 8), 0);
+    // The recursion's tables: a few per level, each half the one above
+    // (every word is written before it is read: no clearing).
+    if (arena_.size() < 8 * (2 * w + 8)) arena_.resize(8 * (2 * w + 8));
     top_ = 0;
     Word* t = alloc(k_);
-    fill(f, k_, t);
+    fill(f.id(), k_, t);
     Cube prefix;
     if (k_ <= 6) {
       compute1(t[0], t[0], k_, prefix, cover);
@@ -181,37 +182,39 @@ class TruthIsop {
   // The variable at bit position p (the first in BDD order is at k - 1).
   int var_at(int p) const { return vars_[k_ - 1 - p]; }
 
-  // Writes the table of `f` over the n lowest positions (f depends on no
-  // variable above them) into t.
-  void fill(const bdd& f, int n, Word* t) {
+  // Writes the table of BDD node `f` over the n lowest positions (f depends
+  // on no variable above them) into t. On node numbers, without reference
+  // counting: the caller holds the root, and no BDD is built meanwhile.
+  void fill(int f, int n, Word* t) {
     const std::size_t w = words(n);
-    if (f == bddfalse || f == bddtrue) {
-      std::fill(t, t + w, f == bddtrue ? ~Word{0} : Word{0});
+    if (f <= 1) {
+      std::fill(t, t + w, f == 1 ? ~Word{0} : Word{0});
       return;
     }
-    const int v = bdd_var(f);
-    const int p = k_ - 1 - static_cast<int>(std::find(vars_.begin(), vars_.end(), v) - vars_.begin());
     if (n <= 6) {
-      t[0] = word_of(f, n);
+      t[0] = word_of(f);
       return;
     }
     const std::size_t half = w / 2;
-    if (p < n - 1) {  // f does not depend on position n - 1
+    if (position(f) < n - 1) {  // f does not depend on position n - 1
       fill(f, n - 1, t);
       std::copy(t, t + half, t + half);
       return;
     }
-    fill(bdd_low(f), n - 1, t);
-    fill(bdd_high(f), n - 1, t + half);
+    fill(::bdd_low(f), n - 1, t);
+    fill(::bdd_high(f), n - 1, t + half);
   }
 
-  Word word_of(const bdd& f, int n) {
-    if (f == bddfalse) return 0;
-    if (f == bddtrue) return ~Word{0};
-    const int v = bdd_var(f);
-    const int p = k_ - 1 - static_cast<int>(std::find(vars_.begin(), vars_.end(), v) - vars_.begin());
-    (void)n;
-    return (kMask[p] & word_of(bdd_high(f), n)) | (~kMask[p] & word_of(bdd_low(f), n));
+  Word word_of(int f) {
+    if (f <= 1) return f == 1 ? ~Word{0} : Word{0};
+    const int p = position(f);
+    return (kMask[p] & word_of(::bdd_high(f))) | (~kMask[p] & word_of(::bdd_low(f)));
+  }
+
+  // The bit position of the variable of node f.
+  int position(int f) const {
+    const int v = ::bdd_var(f);
+    return k_ - 1 - static_cast<int>(std::find(vars_.begin(), vars_.end(), v) - vars_.begin());
   }
 
   static bool all(const Word* t, std::size_t w, Word v) {

@@ -243,28 +243,34 @@ bool refutes_inclusion(const Nba& w, const Nba& b) {
 /// exact: always for syntactic obligations, otherwise when the two language
 /// inclusions hold (checked against the automaton of !f, as Spot's
 /// `minimize_obligation` does, after a cheap search for a counterexample).
-void try_minimize_obligation(ltl::Formula f, ltl::Formula g, Nba& b, const TranslateOptions& opts) {
+/// Returns true when it found the WDBA inexact, which shows that the
+/// language is not an obligation (the construction of Dax, Eisinger and
+/// Klaedtke is exact on every obligation): then no other automaton of the
+/// same language needs the attempt.
+bool try_minimize_obligation(ltl::Formula f, ltl::Formula g, Nba& b, const TranslateOptions& opts) {
   // A small deterministic automaton is left as it is: the simulations have
   // already merged what Moore minimization would (on the bench suites the
   // WDBA of a deterministic automaton was smaller once, at 66 states).
-  if (b.num_states() <= 48 && is_deterministic(b)) return;
+  if (b.num_states() <= 48 && is_deterministic(b)) return false;
   auto w = minimize_wdba(b, 4 * b.num_states() + 16);
-  if (!w) return;
+  if (!w) return false;
   // A minimal weak DBA has no two states simulating each other and no two
   // edges on a letter, so the simulations do not shrink it: compare first.
   if (w->num_states() > b.num_states() ||
       (w->num_states() == b.num_states() && w->num_edges() >= b.num_edges()))
-    return;
+    return false;
   Nba wr = reduce_ba(*w);
   if (wr.num_states() > b.num_states() ||
       (wr.num_states() == b.num_states() && wr.num_edges() >= b.num_edges()))
-    return;
+    return false;
   if (!f.is_syntactic_obligation() && !g.is_syntactic_obligation()) {
-    if (refutes_inclusion(*w, b)) return;
+    if (refutes_inclusion(*w, b)) return true;
     Nba neg = translate_impl(ltl::Formula::Not(f), opts, false, false);
-    if (!intersection_empty(*w, neg) || !intersection_empty(b, complement_weak_dba(*w))) return;
+    if (!intersection_empty(*w, neg) || !intersection_empty(b, complement_weak_dba(*w)))
+      return true;
   }
   b = std::move(wr);
+  return false;
 }
 
 /// Whether `a` accepts every word (one accepting state looping on true).
@@ -305,7 +311,8 @@ ltl::Formula drop_trivial_children(ltl::Formula g, const TranslateOptions& opts)
 /// reverse simulation (skipped for the inner translations, whose automata
 /// only serve language checks).
 Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions& opts,
-                         bool try_wdba, bool reverse, std::size_t* tgba_states = nullptr);
+                         bool try_wdba, bool reverse, std::size_t* tgba_states = nullptr,
+                         bool* not_obligation = nullptr);
 
 /// Whether `f` has a subformula both eventual and universal (like `G F a`):
 /// the two directions of the suspension rewrites only differ on such
@@ -324,7 +331,9 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
   ltl::Formula g = ltl::simplify(f);
   if (opts.reduce && check_children) g = drop_trivial_children(g, opts);
   std::size_t tgba_states = 0;
-  Nba b = translate_simplified(f, g, opts, try_wdba, check_children, &tgba_states);
+  bool not_obligation = false;
+  Nba b = translate_simplified(f, g, opts, try_wdba, check_children, &tgba_states,
+                               &not_obligation);
   if (opts.reduce && check_children && b.num_states() > 2 && b.num_states() <= 32 &&
       b.num_states() > tgba_states && (has_suspendable(g) || has_suspendable(f))) {
     // The other direction of the suspension rewrites sometimes wins (on
@@ -334,7 +343,7 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
     // the acceptance orders below, saving a second translation).
     ltl::Formula g2 = ltl::simplify(f, {.merge_under_f = false});
     if (g2 != g) {
-      Nba b2 = translate_simplified(f, g2, opts, try_wdba, true);
+      Nba b2 = translate_simplified(f, g2, opts, try_wdba && !not_obligation, true);
       if (b2.num_states() < b.num_states() ||
           (b2.num_states() == b.num_states() && b2.num_edges() < b.num_edges()))
         b = std::move(b2);
@@ -344,7 +353,8 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
 }
 
 Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions& opts,
-                         bool try_wdba, bool reverse, std::size_t* tgba_states) {
+                         bool try_wdba, bool reverse, std::size_t* tgba_states,
+                         bool* not_obligation) {
   std::vector<ltl::Formula> state_formulas;
   Tgba t = ltl_to_tgba(g, opts.simplify, state_formulas);
   if (opts.reduce) {
@@ -408,8 +418,9 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
     // Large automata here are products of independent obligations (like
     // F a & F b & ...), already deterministic: the subset construction
     // would only cost time.
-    if (try_wdba && b.num_states() > 2 && b.num_states() <= 128)
-      try_minimize_obligation(f, g, b, opts);
+    if (try_wdba && b.num_states() > 2 && b.num_states() <= 128 &&
+        try_minimize_obligation(f, g, b, opts) && not_obligation)
+      *not_obligation = true;
   }
   b.aps = ltl::atomic_propositions(f);
   resolve_deferred_names(b.names, state_formulas);
