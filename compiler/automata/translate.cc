@@ -404,8 +404,8 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
     for (const auto& o : orders) {
       Nba d = degeneralize(t, o);
       if (tried_before(d)) continue;
-      tried.push_back(d);
       keep_if_smaller(d);
+      tried.push_back(std::move(d));
       if (b.num_states() <= t.num_states()) break;  // as small as the TGBA: good enough
     }
     // Each accepting SCC with its own order (the global orders above tie
