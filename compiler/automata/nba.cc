@@ -23,6 +23,8 @@ void Nba::add_edge(StateId src, StateId dst, const bdd& guard) {
                              [](const NbaEdge& e, StateId d) { return e.dst < d; });
   if (it != es.end() && it->dst == dst)
     it->guard |= guard;
+  else if (it == es.end())
+    es.emplace_back(dst, guard);  // in place (bdd has no move constructor)
   else
     es.insert(it, NbaEdge{dst, guard});
 }

@@ -17,7 +17,7 @@ void Tgba::add_edge(StateId src, StateId dst, const bdd& guard, Marks acc) {
       e.guard |= guard;
       return;
     }
-  out[src].push_back(TgbaEdge{dst, guard, acc});
+  out[src].emplace_back(dst, guard, acc);  // in place: bdd has no move, a temporary costs two reference updates
 }
 
 Tgba tgba_of_nba(const Nba& a) {
@@ -30,7 +30,7 @@ Tgba tgba_of_nba(const Nba& a) {
   for (StateId s = 0; s < a.num_states(); ++s) {
     t.out[s].reserve(a.out[s].size());
     for (const NbaEdge& e : a.out[s])
-      t.out[s].push_back(TgbaEdge{e.dst, e.guard, a.accepting[s] ? Marks{1} : 0});
+      t.out[s].emplace_back(e.dst, e.guard, a.accepting[s] ? Marks{1} : Marks{0});
   }
   return t;
 }
