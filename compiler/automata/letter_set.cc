@@ -4,6 +4,22 @@
 
 namespace vrpc::automata {
 
+namespace {
+
+/// Per variable i, the letters where it is true (bit i of the letter's
+/// number), over the 256 letters of 8 variables; spaces of fewer letters
+/// use a prefix of it.
+constexpr std::array<LetterSet, LetterSpace::kMaxVars> make_with_var() {
+  std::array<LetterSet, LetterSpace::kMaxVars> t{};
+  for (unsigned i = 0; i < LetterSpace::kMaxVars; ++i)
+    for (unsigned l = 0; l < 256; ++l)
+      if (l >> i & 1) t[i][l / 64] |= std::uint64_t{1} << (l % 64);
+  return t;
+}
+constexpr std::array<LetterSet, LetterSpace::kMaxVars> kWithVar = make_with_var();
+
+}  // namespace
+
 std::optional<LetterSpace> LetterSpace::of(const std::vector<bdd>& guards) {
   std::vector<int> roots;
   roots.reserve(guards.size());
@@ -33,12 +49,8 @@ std::optional<LetterSpace> LetterSpace::of_roots(const std::vector<int>& roots) 
   const auto nv = static_cast<unsigned>(sp.vars_.size());
   sp.num_letters_ = 1u << nv;
   sp.words_ = (sp.num_letters_ + 63) / 64;
-  sp.with_var_.assign(nv, LetterSet{});
-  for (unsigned l = 0; l < sp.num_letters_; ++l) {
-    sp.all_[l / 64] |= std::uint64_t{1} << (l % 64);
-    for (unsigned i = 0; i < nv; ++i)
-      if (l >> i & 1) sp.with_var_[i][l / 64] |= std::uint64_t{1} << (l % 64);
-  }
+  for (unsigned w = 0; w < sp.words_; ++w)
+    sp.all_[w] = sp.num_letters_ >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << sp.num_letters_) - 1;
   return sp;
 }
 
@@ -72,7 +84,7 @@ LetterSet LetterSpace::letters(const bdd& guard) {
     const LetterSet l = value(lo), h = value(hi);
     LetterSet m{};
     for (unsigned w = 0; w < words_; ++w)
-      m[w] = (l[w] & ~with_var_[i][w]) | (h[w] & with_var_[i][w]);
+      m[w] = (l[w] & ~kWithVar[i][w]) | (h[w] & kWithVar[i][w]);
     auto pos = std::lower_bound(memo_nodes_.begin(), memo_nodes_.end(), r);
     memo_letters_.insert(memo_letters_.begin() + (pos - memo_nodes_.begin()), m);
     memo_nodes_.insert(pos, r);

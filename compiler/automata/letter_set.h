@@ -61,7 +61,6 @@ class LetterSpace {
 
   std::vector<int> vars_;
   unsigned num_letters_ = 1, words_ = 1;
-  std::vector<LetterSet> with_var_;  ///< per variable, the letters where it is true
   LetterSet all_{};
   /// The letters of a memoized BDD node, or null.
   const LetterSet* memoized(int node) const;
