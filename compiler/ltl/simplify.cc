@@ -16,10 +16,12 @@ using F = Formula;
 /// Memo tables, keyed by formula ids (pairs of ids for implications);
 /// thread_local so concurrent translations do not race.
 struct Memo {
-  // Small to start with (they grow with the formulas seen): a large table
-  // spreads the first lookups of new formulas over more cache lines.
-  FlatMap<Formula> pos{1 << 11}, neg{1 << 11}, simp{1 << 11};
-  FlatMap<bool> imp{1 << 12};
+  // Small to start with (they grow with the formulas seen): a process that
+  // translates one formula (a vrpc command) would spend more time zeroing
+  // and faulting in large tables than translating (1.75 ms instead of
+  // 0.55 ms for the hospital task with 2048/4096-entry tables).
+  FlatMap<Formula> pos{1 << 9}, neg{1 << 9}, simp{1 << 9};
+  FlatMap<bool> imp{1 << 10};
 };
 
 /// The SimplifyOptions of the running simplify() call.
