@@ -212,8 +212,9 @@ Tgba quotient_states(const Tgba& a, const std::vector<std::size_t>& cls, std::si
 namespace {
 
 /// Whether the quotient below would be `a` itself: every state its own
-/// class (in order), no two edges of a state with the same destination and
-/// marks, and no edge dominated by another.
+/// class (in order), and no edge that another edge of its state could
+/// merge with or prune (at least its marks, to a state simulating its
+/// destination, the destination itself included).
 bool quotient_is_identity(const Tgba& a, const Simulation& simres) {
   const std::size_t n = a.num_states();
   if (simres.num_classes != n) return false;
@@ -221,11 +222,8 @@ bool quotient_is_identity(const Tgba& a, const Simulation& simres) {
     if (simres.cls[s] != s) return false;
   for (const auto& edges : a.out)
     for (const TgbaEdge& e : edges)
-      for (const TgbaEdge& o : edges) {
-        if (&o == &e) continue;
-        if (o.dst == e.dst && (o.acc == e.acc || (o.acc & e.acc) == e.acc)) return false;
-        if ((o.acc & e.acc) == e.acc && simres.sim[e.dst][o.dst]) return false;
-      }
+      for (const TgbaEdge& o : edges)
+        if (&o != &e && (o.acc & e.acc) == e.acc && simres.sim[e.dst][o.dst]) return false;
   return true;
 }
 

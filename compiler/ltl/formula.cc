@@ -102,13 +102,10 @@ class NodeTable {
 struct Factory {
   std::mutex mu;
   std::deque<Node> nodes;
-  NodeTable table{1 << 16};
+  NodeTable table{1 << 13};  // grows by doubling; small at start-up (each vrpc process)
   std::deque<Proposition> props;
   // (class, binding node) -> proposition; binding null for plain names.
   std::unordered_map<std::string, std::vector<Proposition*>> by_name;
-
-  // The table is sized for tens of thousands of formulas, so that
-  // interning rarely grows it in the middle of a translation.
 
   static Factory& get() {
     static Factory* f = new Factory();  // intentionally leaked: formulas outlive statics
