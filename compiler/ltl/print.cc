@@ -111,18 +111,17 @@ void print(std::string& out, Formula f, Syntax s, int ctx) {
     case Op::kX:
     case Op::kF:
     case Op::kG: {
-      std::string operand;
-      print_child(operand, f[0], s, 6);
       out += symbol(op, s);
+      const std::size_t at = out.size();  // the operand is printed in place
+      print_child(out, f[0], s, 6);
       if (s == Syntax::kSpot && op != Op::kNot) {
         // `GFa` re-lexes as G F a; `F Abc` must keep its space.
-        unsigned char c = operand.empty() ? ' ' : static_cast<unsigned char>(operand[0]);
+        unsigned char c = out.size() == at ? ' ' : static_cast<unsigned char>(out[at]);
         bool glue = c == '(' || c == '!' || c == '"' || c == '_' || std::islower(c) ||
                     std::isdigit(c) || f[0].kind() == Op::kX || f[0].kind() == Op::kF ||
                     f[0].kind() == Op::kG;
-        if (!glue) out += ' ';
+        if (!glue) out.insert(at, 1, ' ');
       }
-      out += operand;
       return;
     }
     case Op::kAnd:
