@@ -153,12 +153,7 @@ class TruthIsop {
     Word* t = alloc(k_);
     fill(f.id(), k_, t);
     Cube prefix;
-    if (k_ <= 6) {
-      compute1(t[0], t[0], k_, prefix, cover);
-    } else {
-      Word* r = alloc(k_);
-      compute(t, t, k_, prefix, cover, r);
-    }
+    compute(t, t, k_, prefix, cover, alloc(k_));
     return true;
   }
 
@@ -223,10 +218,14 @@ class TruthIsop {
     return true;
   }
 
-  // The recursion on tables of n > 6 positions; writes the cover's table
-  // into r (words(n) words).
+  // The recursion on tables of n positions (one word up to 6: compute1);
+  // writes the cover's table into r (words(n) words).
   void compute(const Word* lo, const Word* hi, int n, Cube& prefix, std::vector<Cube>& cover,
                Word* r) {
+    if (n <= 6) {
+      r[0] = compute1(lo[0], hi[0], n, prefix, cover);
+      return;
+    }
     const std::size_t w = words(n);
     if (all(lo, w, 0)) {
       std::fill(r, r + w, Word{0});
@@ -241,10 +240,7 @@ class TruthIsop {
     const Word *l0 = lo, *l1 = lo + half, *h0 = hi, *h1 = hi + half;
     if (std::equal(l0, l0 + half, l1) && std::equal(h0, h0 + half, h1)) {
       // Neither bound depends on the top position: the next one.
-      if (n - 1 <= 6)
-        r[0] = compute1(l0[0], h0[0], n - 1, prefix, cover);
-      else
-        compute(l0, h0, n - 1, prefix, cover, r);
+      compute(l0, h0, n - 1, prefix, cover, r);
       std::copy(r, r + half, r + half);
       return;
     }
@@ -254,10 +250,7 @@ class TruthIsop {
     Word *sub_lo = alloc(n - 1), *sub_hi = alloc(n - 1), *r0 = alloc(n - 1), *r1 = alloc(n - 1),
          *rs = alloc(n - 1);
     auto recurse = [&](const Word* a, const Word* b, Word* out) {
-      if (n - 1 <= 6)
-        out[0] = compute1(a[0], b[0], n - 1, prefix, cover);
-      else
-        compute(a, b, n - 1, prefix, cover, out);
+      compute(a, b, n - 1, prefix, cover, out);
     };
     prefix.emplace_back(var, false);
     for (std::size_t i = 0; i < half; ++i) sub_lo[i] = unate ? 0 : l0[i] & ~h1[i];

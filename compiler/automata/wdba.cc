@@ -163,8 +163,8 @@ class VectorIds {
   std::pair<std::uint32_t, bool> get(const std::vector<T>& v) {
     std::uint64_t h = 0xCBF29CE484222325ull ^ v.size();
     for (const T& x : v) h = (h ^ static_cast<std::uint64_t>(x)) * 0x100000001B3ull;
-    for (;; h = h * 0x9E3779B97F4A7C15ull + 1) {
-      if (h == FlatMap<std::uint32_t>::kEmpty) continue;
+    if (h == FlatMap<std::uint32_t>::kEmpty) h = 0;
+    for (;; h = next_probe_key(h)) {
       auto [slot, fresh] = ids_.try_emplace(h, static_cast<std::uint32_t>(store_.size()));
       if (fresh) {
         store_.push_back(v);

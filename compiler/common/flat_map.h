@@ -102,4 +102,13 @@ class FlatMap {
   int shift_ = 64;
 };
 
+/// For maps keyed by a hash of a larger object (the object itself kept
+/// elsewhere and compared on a hit): the key to try after `key` when its
+/// slot holds another object. Never FlatMap's kEmpty.
+inline std::uint64_t next_probe_key(std::uint64_t key) {
+  do key = key * 0x9E3779B97F4A7C15ull + 1;
+  while (key == ~std::uint64_t{0});
+  return key;
+}
+
 }  // namespace vrpc

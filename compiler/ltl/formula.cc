@@ -48,53 +48,6 @@ bool same_node(const Node* a, const Node* b) {
   return a->hash == b->hash && a->op == b->op && a->prop == b->prop && a->kids == b->kids;
 }
 
-/// The set of interned nodes: open addressing on their hashes (linear
-/// probing, power-of-two size, at most half full), cheaper than a node-based
-/// std::unordered_set on the interning path of every formula built.
-class NodeTable {
- public:
-  explicit NodeTable(std::size_t capacity) : slots_(capacity, nullptr) { set_shift(); }
-
-  /// The interned node equal to `probe`, or null.
-  const Node* find(const Node& probe) const {
-    for (std::size_t i = home(probe.hash); slots_[i]; i = (i + 1) & mask())
-      if (same_node(slots_[i], &probe)) return slots_[i];
-    return nullptr;
-  }
-
-  /// Adds `n` (not present).
-  void insert(const Node* n) {
-    if (2 * (size_ + 1) > slots_.size()) {
-      std::vector<const Node*> old(2 * slots_.size(), nullptr);
-      old.swap(slots_);
-      set_shift();
-      for (const Node* m : old)
-        if (m) place(m);
-    }
-    place(n);
-    ++size_;
-  }
-
- private:
-  std::size_t mask() const { return slots_.size() - 1; }
-  // Fibonacci hashing: the top bits of hash * 2^64/phi.
-  std::size_t home(std::size_t hash) const {
-    return static_cast<std::size_t>((hash * 0x9E3779B97F4A7C15ull) >> shift_);
-  }
-  void set_shift() {
-    shift_ = 64;
-    for (std::size_t c = slots_.size(); c > 1; c >>= 1) --shift_;
-  }
-  void place(const Node* n) {
-    std::size_t i = home(n->hash);
-    while (slots_[i]) i = (i + 1) & mask();
-    slots_[i] = n;
-  }
-  std::vector<const Node*> slots_;
-  std::size_t size_ = 0;
-  int shift_ = 64;
-};
-
 }  // namespace
 
 /// The unique table. Guarded by a mutex so that formulas may be built from
@@ -102,7 +55,9 @@ class NodeTable {
 struct Factory {
   std::mutex mu;
   std::deque<Node> nodes;
-  NodeTable table{1 << 13};  // grows by doubling; small at start-up (each vrpc process)
+  // The interned nodes by hash (colliding hashes probe on, see
+  // next_probe_key); small at start-up, which every vrpc process pays.
+  FlatMap<const Node*> table{1 << 12};
   std::deque<Proposition> props;
   // (class, binding node) -> proposition; binding null for plain names.
   std::unordered_map<std::string, std::vector<Proposition*>> by_name;
@@ -115,12 +70,14 @@ struct Factory {
   Formula intern(Op op, std::vector<const Node*> kids, const Proposition* prop) {
     Node probe{op, 0, hash_of(op, kids, prop), std::move(kids), prop};
     std::lock_guard<std::mutex> lock(mu);
-    if (const Node* found = table.find(probe)) return Formula(found);
+    std::uint64_t key = probe.hash == FlatMap<const Node*>::kEmpty ? 0 : probe.hash;
+    for (const Node** found; (found = table.find(key)); key = next_probe_key(key))
+      if (same_node(*found, &probe)) return Formula(*found);
     probe.id = static_cast<std::uint32_t>(nodes.size());
     nodes.push_back(std::move(probe));
     Node* n = &nodes.back();
     classify(*n);
-    table.insert(n);
+    table.try_emplace(key, n);
     return Formula(n);
   }
 
