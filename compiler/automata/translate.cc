@@ -9,9 +9,12 @@
 #include "compiler/automata/translate.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <optional>
 
 #include "compiler/automata/bdd_dict.h"
 #include "compiler/automata/degeneralize.h"
+#include "compiler/automata/letter_set.h"
 #include "compiler/automata/ltl_to_tgba.h"
 #include "compiler/automata/simulation.h"
 #include "compiler/automata/tgba.h"
@@ -143,97 +146,95 @@ bool is_deterministic(const Nba& a) {
 /// states (one letter of each guard on a breadth-first path) and σ is any
 /// letter, for automata over at most 5 propositions with `b` of at most 32
 /// states. A cheap refutation of L(w) ⊆ L(b) before the exact check, which
-/// needs the automaton of the negation; false says nothing.
+/// needs the automaton of the negation; false says nothing. Letters are bits
+/// of a LetterSpace over the guards' support, sets of states of `b` bits of
+/// a 32-bit word.
 bool refutes_inclusion(const Nba& w, const Nba& b) {
-  const std::size_t k = b.aps.size();
   const std::size_t nb = b.num_states(), nw = w.num_states();
-  if (k > 5 || nb > 32 || w.aps != b.aps) return false;
-  std::vector<int> vars;
-  for (ltl::Formula ap : b.aps) vars.push_back(bdd_var(ap));
-  const bdd varset = bdd_makeset(vars.data(), static_cast<int>(vars.size()));
-  auto letter = [&](unsigned bits) {
-    bdd l = bddtrue;
-    for (std::size_t i = 0; i < k; ++i)
-      l &= (bits >> i & 1) ? bdd_ithvar(vars[i]) : bdd_nithvar(vars[i]);
-    return l;
-  };
-  // good[σ][s]: b accepts σ^ω from s (a σ-path to an accepting state on a σ-cycle).
-  const unsigned num_letters = 1u << k;
-  std::vector<bdd> letters(num_letters);
-  std::vector<std::vector<bool>> good(num_letters, std::vector<bool>(nb, false));
-  std::vector<std::vector<StateId>> succ(nb);
+  if (b.aps.size() > 5 || nb > 32 || w.aps != b.aps) return false;
+  std::vector<bdd> guards;
+  for (const Nba* a : {&b, &w})
+    for (const auto& edges : a->out)
+      for (const NbaEdge& e : edges) guards.push_back(e.guard);
+  std::optional<LetterSpace> space = LetterSpace::of(guards);
+  if (!space || space->num_letters() > 32) return false;
+  const unsigned num_letters = space->num_letters();
+  // The letters of each edge, in the order of `guards`.
+  std::vector<std::uint32_t> mask;
+  mask.reserve(guards.size());
+  for (const bdd& g : guards) mask.push_back(static_cast<std::uint32_t>(space->letters(g)[0]));
+  // Where the letters of each state's edges start in `mask` (b's, then w's).
+  std::vector<std::size_t> bfirst(nb), wfirst(nw);
+  std::size_t next_edge = 0;
+  for (StateId s = 0; s < nb; ++s) bfirst[s] = next_edge, next_edge += b.out[s].size();
+  for (StateId q = 0; q < nw; ++q) wfirst[q] = next_edge, next_edge += w.out[q].size();
+  using States = std::uint32_t;  // a set of states of b
+  // good[σ]: the states of b from which it accepts σ^ω (a σ-path to an
+  // accepting state on a σ-cycle).
+  std::vector<States> good(num_letters, 0), reach(nb);
   for (unsigned sg = 0; sg < num_letters; ++sg) {
-    letters[sg] = letter(sg);
+    // reach[s]: the states reached from s by one or more σ-steps.
     for (StateId s = 0; s < nb; ++s) {
-      succ[s].clear();
-      for (const NbaEdge& e : b.out[s])
-        if ((e.guard & letters[sg]) != bddfalse) succ[s].push_back(e.dst);
+      reach[s] = 0;
+      for (std::size_t j = 0; j < b.out[s].size(); ++j)
+        if (mask[bfirst[s] + j] >> sg & 1) reach[s] |= States{1} << b.out[s][j].dst;
     }
-    auto reach = [&](StateId from) {
-      std::vector<bool> seen(nb, false);
-      std::vector<StateId> stack(succ[from].begin(), succ[from].end());
-      while (!stack.empty()) {
-        StateId x = stack.back();
-        stack.pop_back();
-        if (seen[x]) continue;
-        seen[x] = true;
-        for (StateId y : succ[x]) stack.push_back(y);
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (StateId s = 0; s < nb; ++s) {
+        States r = reach[s];
+        for (States rest = r; rest != 0; rest &= rest - 1) r |= reach[__builtin_ctz(rest)];
+        if (r != reach[s]) reach[s] = r, changed = true;
       }
-      return seen;
-    };
-    std::vector<bool> looping(nb, false);
+    }
+    States looping = 0;
     for (StateId s = 0; s < nb; ++s)
-      if (b.accepting[s]) looping[s] = reach(s)[s];
-    for (StateId s = 0; s < nb; ++s) {
-      if (looping[s]) {
-        good[sg][s] = true;
-        continue;
-      }
-      std::vector<bool> r = reach(s);
-      for (StateId a = 0; a < nb && !good[sg][s]; ++a) good[sg][s] = r[a] && looping[a];
-    }
+      if (b.accepting[s] && (reach[s] >> s & 1)) looping |= States{1} << s;
+    for (StateId s = 0; s < nb; ++s)
+      if ((looping >> s & 1) || (reach[s] & looping) != 0) good[sg] |= States{1} << s;
   }
-  // Breadth-first over w; R[q] = states of b after the path to q.
+  // Breadth-first over w; reached[q] = states of b after the path to q.
   std::vector<StateId> order{w.initial};
   std::vector<bool> seen(nw, false);
-  std::vector<std::vector<bool>> reached(nw);
+  std::vector<States> reached(nw, 0);
+  std::vector<int> visit(nw);
   seen[w.initial] = true;
-  reached[w.initial].assign(nb, false);
-  reached[w.initial][b.initial] = true;
+  reached[w.initial] = States{1} << b.initial;
   for (std::size_t i = 0; i < order.size() && i < 16; ++i) {
     const StateId q = order[i];
     for (unsigned sg = 0; sg < num_letters; ++sg) {
       // Run w on σ^ω from q (deterministic: at most one edge per letter).
-      std::vector<int> visit(nw, -1);
+      std::fill(visit.begin(), visit.end(), -1);
       StateId x = q;
       bool dead = false;
       for (int step = 0; visit[x] < 0; ++step) {
         visit[x] = step;
-        const NbaEdge* next = nullptr;
-        for (const NbaEdge& e : w.out[x])
-          if ((e.guard & letters[sg]) != bddfalse) next = &e;
-        if (!next) {
+        std::size_t j = 0;
+        while (j < w.out[x].size() && !(mask[wfirst[x] + j] >> sg & 1)) ++j;
+        if (j == w.out[x].size()) {
           dead = true;
           break;
         }
-        x = next->dst;
+        x = w.out[x][j].dst;
       }
       if (dead || !w.accepting[x]) continue;  // w is weak: the loop's states agree
-      bool accepted = false;
-      for (StateId s = 0; s < nb && !accepted; ++s) accepted = reached[q][s] && good[sg][s];
-      if (!accepted) return true;
+      if ((reached[q] & good[sg]) == 0) return true;
     }
-    for (const NbaEdge& e : w.out[q]) {
-      if (seen[e.dst]) continue;
-      seen[e.dst] = true;
-      const bdd l = bdd_satoneset(e.guard, varset, bddfalse);
-      std::vector<bool> r(nb, false);
-      for (StateId s = 0; s < nb; ++s)
-        if (reached[q][s])
-          for (const NbaEdge& f : b.out[s])
-            if ((f.guard & l) != bddfalse) r[f.dst] = true;
-      reached[e.dst] = std::move(r);
-      order.push_back(e.dst);
+    for (std::size_t j = 0; j < w.out[q].size(); ++j) {
+      const StateId d = w.out[q][j].dst;
+      if (seen[d]) continue;
+      seen[d] = true;
+      const std::uint32_t l = mask[wfirst[q] + j];
+      if (l == 0) continue;
+      const unsigned sg = static_cast<unsigned>(__builtin_ctz(l));  // one letter of the guard
+      States r = 0;
+      for (States from = reached[q]; from != 0; from &= from - 1) {
+        const auto s = static_cast<StateId>(__builtin_ctz(from));
+        for (std::size_t k = 0; k < b.out[s].size(); ++k)
+          if (mask[bfirst[s] + k] >> sg & 1) r |= States{1} << b.out[s][k].dst;
+      }
+      reached[d] = r;
+      order.push_back(d);
     }
   }
   return false;
@@ -252,13 +253,11 @@ bool try_minimize_obligation(ltl::Formula f, ltl::Formula g, Nba& b, const Trans
   // already merged what Moore minimization would (on the bench suites the
   // WDBA of a deterministic automaton was smaller once, at 66 states).
   if (b.num_states() <= 48 && is_deterministic(b)) return false;
-  auto w = minimize_wdba(b, 4 * b.num_states() + 16);
-  if (!w) return false;
   // A minimal weak DBA has no two states simulating each other and no two
-  // edges on a letter, so the simulations do not shrink it: compare first.
-  if (w->num_states() > b.num_states() ||
-      (w->num_states() == b.num_states() && w->num_edges() >= b.num_edges()))
-    return false;
+  // edges on a letter, so the simulations do not shrink it: it must already
+  // be smaller than b.
+  auto w = minimize_wdba(b, 4 * b.num_states() + 16, {b.num_states(), b.num_edges()});
+  if (!w) return false;
   Nba wr = reduce_ba(*w);
   if (wr.num_states() > b.num_states() ||
       (wr.num_states() == b.num_states() && wr.num_edges() >= b.num_edges()))

@@ -152,6 +152,32 @@ void weak_colors(const Adj& dadj, const std::vector<std::vector<StateId>>& sets,
   }
 }
 
+/// Whether the quotient of Moore's partition beats `bound`: `num` classes
+/// of the useful states (class c represented by rep[c]), an edge per class
+/// and class of a useful successor of its representative (`succ(p, f)`
+/// calls f on each successor of subset p).
+template <class Succ>
+bool beats(const WdbaBound& bound, std::size_t num, const std::vector<StateId>& rep,
+           const std::vector<std::size_t>& cls, const std::vector<bool>& useful, Succ succ) {
+  if (num != bound.states) return num < bound.states;
+  std::size_t edges = 0;
+  std::vector<std::size_t> last(num, SIZE_MAX);  // the class whose edge to it was counted
+  for (std::size_t c = 0; c < num && edges < bound.edges; ++c)
+    succ(rep[c], [&](StateId dst) {
+      if (useful[dst] && last[cls[dst]] != c) {
+        last[cls[dst]] = c;
+        ++edges;
+      }
+    });
+  return edges < bound.edges;
+}
+
+/// Whether the automaton `r` beats `bound` (states, then edges).
+bool beats(const WdbaBound& bound, const Nba& r) {
+  return r.num_states() < bound.states ||
+         (r.num_states() == bound.states && r.num_edges() < bound.edges);
+}
+
 /// Dense ids of distinct vectors (the subsets of the subset construction,
 /// the signatures of Moore's refinement), in order of first appearance:
 /// a 64-bit hash of the vector, checked against the stored vector, with
@@ -187,7 +213,8 @@ class VectorIds {
 /// order, the same atoms, the same partition, hence the same automaton,
 /// without building BDDs but for the result's guards. Returns nullopt when
 /// not applicable, else minimize_wdba's answer.
-std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size_t max_states) {
+std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size_t max_states,
+                                                         const WdbaBound& bound) {
   std::vector<bdd> guards;
   for (const auto& edges : a.out)
     for (const NbaEdge& e : edges) guards.push_back(e.guard);
@@ -276,6 +303,7 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
     Nba empty;
     empty.aps = a.aps;
     empty.add_state(false);
+    if (!beats(bound, empty)) return std::optional<Nba>{};
     return std::optional<Nba>(std::move(empty));
   }
   // ---- Moore minimization: per letter, the class of the successor ----
@@ -314,11 +342,15 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
     num = nnum;
     if (stable) break;
   }
-  Nba r;
-  r.aps = a.aps;
   std::vector<StateId> rep(num, UINT32_MAX);
   for (StateId p = 0; p < n; ++p)
     if (useful[p] && rep[cls[p]] == UINT32_MAX) rep[cls[p]] = p;
+  if (!beats(bound, num, rep, cls, useful, [&](StateId p, auto f) {
+        for (const auto& e : dout[p]) f(e.first);
+      }))
+    return std::optional<Nba>{};
+  Nba r;
+  r.aps = a.aps;
   for (std::size_t c = 0; c < num; ++c) r.add_state(acc[rep[c]]);
   r.initial = static_cast<StateId>(cls[initial]);
   for (std::size_t c = 0; c < num; ++c)
@@ -330,9 +362,9 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
 
 }  // namespace
 
-std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states) {
+std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states, WdbaBound smaller_than) {
   ensure_bdd_init();
-  if (auto r = minimize_wdba_explicit(a, max_states)) return *r;
+  if (auto r = minimize_wdba_explicit(a, max_states, smaller_than)) return *r;
   // ---- subset construction ----
   std::map<std::vector<StateId>, StateId> id;
   std::vector<std::vector<StateId>> sets;
@@ -400,6 +432,7 @@ std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states) {
     Nba empty;
     empty.aps = a.aps;
     empty.add_state(false);
+    if (!beats(smaller_than, empty)) return std::nullopt;
     return empty;
   }
   // ---- Moore minimization (signature refinement) ----
@@ -449,6 +482,7 @@ std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states) {
     for (const NbaEdge& e : d.out[rep[c]])
       if (useful[e.dst])
         r.add_edge(static_cast<StateId>(c), static_cast<StateId>(cls[e.dst]), e.guard);
+  if (!beats(smaller_than, r)) return std::nullopt;
   return r;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 
 #include "compiler/automata/nba.h"
@@ -18,8 +19,15 @@ namespace vrpc::automata {
 /// obligation language (e.g. `a` translates a syntactic obligation formula)
 /// and in general a superset-or-subset approximation, so callers must only
 /// use it for obligations. Returns nothing when more than `max_states`
-/// subsets are reached.
-std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states);
+/// subsets are reached, or when the result would not be smaller than
+/// `smaller_than` (fewer states, or as many and fewer edges): its guards are
+/// then never built.
+struct WdbaBound {
+  std::size_t states = SIZE_MAX;  ///< states of the automaton to beat
+  std::size_t edges = SIZE_MAX;   ///< its edges
+};
+std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states,
+                                 WdbaBound smaller_than = {});
 
 /// Whether no word is accepted by both `a` and `b` (emptiness of the
 /// synchronous product, with one acceptance set per operand).
