@@ -536,10 +536,12 @@ void resolve_deferred_names(std::vector<std::string>& names,
                             const std::vector<Formula>& state_formulas) {
   for (std::string& name : names) {
     if (name.empty() || name[0] != kDeferredName[0]) continue;
-    std::size_t end = 1;
-    while (end < name.size() && name[end] >= '0' && name[end] <= '9') ++end;
-    const std::size_t idx = std::stoul(name.substr(1, end - 1));
-    name = ltl::to_string(state_formulas.at(idx)) + name.substr(end);
+    std::size_t end = 1, idx = 0;
+    for (; end < name.size() && name[end] >= '0' && name[end] <= '9'; ++end)
+      idx = 10 * idx + static_cast<std::size_t>(name[end] - '0');
+    std::string resolved = ltl::to_string(state_formulas.at(idx));
+    resolved.append(name, end);
+    name = std::move(resolved);
   }
 }
 

@@ -87,7 +87,8 @@ struct Factory {
     for (Proposition* p : bucket)
       if (p->binding == binding && p->object_class == cls) return p;
     props.push_back({std::move(name), std::string(cls), binding,
-                     static_cast<std::uint32_t>(props.size())});
+                     static_cast<std::uint32_t>(props.size()), {}});
+    props.back().spot_text = ap_to_string(props.back(), Syntax::kSpot);
     bucket.push_back(&props.back());
     return &props.back();
   }

@@ -137,6 +137,7 @@ struct Proposition {
   std::string object_class;  ///< for objects: the class (`doctor`); empty for plain names
   Formula binding;           ///< for bound objects: Boolean formula over regions; null otherwise
   std::uint32_t index = 0;   ///< dense index of the proposition in creation order
+  std::string spot_text;     ///< as printed in Spot syntax (ap_to_string), set at creation
   /// True for `cls^{...}` propositions (a bound object).
   bool is_bound_object() const { return static_cast<bool>(binding); }
 };

@@ -106,7 +106,12 @@ void print(std::string& out, Formula f, Syntax s, int ctx) {
   switch (op) {
     case Op::kTrue: out += s == Syntax::kSpot ? "1" : symbol(op, s); return;
     case Op::kFalse: out += s == Syntax::kSpot ? "0" : symbol(op, s); return;
-    case Op::kAp: out += ap_to_string(f.prop(), s); return;
+    case Op::kAp:
+      if (s == Syntax::kSpot)
+        out += f.prop().spot_text;
+      else
+        out += ap_to_string(f.prop(), s);
+      return;
     case Op::kNot:
     case Op::kX:
     case Op::kF:
@@ -194,6 +199,7 @@ bool is_bare_ap_name(const std::string& name) {
 }
 
 std::string ap_to_string(const Proposition& p, Syntax syntax) {
+  if (syntax == Syntax::kSpot && !p.spot_text.empty()) return p.spot_text;
   if (p.is_bound_object()) {
     std::string cls = syntax == Syntax::kLatex ? latex_ap(p.object_class) : p.object_class;
     return cls + "^{" + binding_to_string(p.binding, syntax) + "}";
