@@ -14,21 +14,6 @@
 
 namespace vrpc::ltl {
 
-/// An interned node. Created only by the Factory; never freed.
-struct Node {
-  Op op;
-  std::uint32_t id;
-  std::size_t hash;
-  std::vector<const Node*> kids;
-  const Proposition* prop = nullptr;
-  std::uint32_t length = 1;
-  std::uint64_t ap_mask = 0;  // bit (index % 64) of each proposition in the formula
-  bool has_constant = false;  // a true or false node in the formula
-  // Syntactic classes.
-  bool boolean = false, nnf = false, eventual = false, universal = false;
-  bool safety = false, guarantee = false, obligation = false;
-};
-
 namespace {
 
 struct Key {
@@ -392,34 +377,17 @@ Formula Formula::make(Op op, std::vector<Formula> c) {
   return Factory::get().intern(op, std::move(kids), nullptr);
 }
 
-Op Formula::kind() const { return node_->op; }
-std::size_t Formula::size() const { return node_->kids.size(); }
-Formula Formula::operator[](std::size_t i) const { return Formula(node_->kids.at(i)); }
 std::vector<Formula> Formula::children() const {
   std::vector<Formula> out;
   out.reserve(node_->kids.size());
   for (const Node* k : node_->kids) out.push_back(Formula(k));
   return out;
 }
-std::uint32_t Formula::id() const { return node_ ? node_->id : UINT32_MAX; }
 const Proposition& Formula::prop() const {
   assert(node_->op == Op::kAp);
   return *node_->prop;
 }
 const std::string& Formula::ap_name() const { return prop().name; }
-bool Formula::is_literal() const {
-  return kind() == Op::kAp || (kind() == Op::kNot && node_->kids[0]->op == Op::kAp);
-}
-bool Formula::is_boolean() const { return node_->boolean; }
-bool Formula::is_nnf() const { return node_->nnf; }
-bool Formula::is_eventual() const { return node_->eventual; }
-bool Formula::is_universal() const { return node_->universal; }
-bool Formula::is_syntactic_safety() const { return node_->safety; }
-bool Formula::is_syntactic_guarantee() const { return node_->guarantee; }
-bool Formula::is_syntactic_obligation() const { return node_->obligation; }
-std::size_t Formula::length() const { return node_->length; }
-std::uint64_t Formula::ap_mask() const { return node_->ap_mask; }
-bool Formula::has_constant() const { return node_->has_constant; }
 
 std::vector<const Proposition*> all_propositions() {
   Factory& f = Factory::get();

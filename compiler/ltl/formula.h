@@ -76,14 +76,14 @@ class Formula {
 
   // ---- inspection ----
   explicit operator bool() const { return node_ != nullptr; }
-  Op kind() const;
+  inline Op kind() const;
   /// Number of children.
-  std::size_t size() const;
+  inline std::size_t size() const;
   /// The i-th child.
-  Formula operator[](std::size_t i) const;
+  inline Formula operator[](std::size_t i) const;
   std::vector<Formula> children() const;
   /// Stable creation id: orders formulas deterministically across a run.
-  std::uint32_t id() const;
+  inline std::uint32_t id() const;
   bool is_tt() const { return kind() == Op::kTrue; }
   bool is_ff() const { return kind() == Op::kFalse; }
   bool is_constant() const { return kind() == Op::kTrue || kind() == Op::kFalse; }
@@ -92,30 +92,30 @@ class Formula {
   /// Shorthand for prop().name.
   const std::string& ap_name() const;
   /// A literal: an AP or the negation of one.
-  bool is_literal() const;
+  inline bool is_literal() const;
 
   // ---- syntactic classes, computed once per node ----
   /// No temporal operator.
-  bool is_boolean() const;
+  inline bool is_boolean() const;
   /// In negation normal form: only literals under `!`, no xor/->/<->.
-  bool is_nnf() const;
+  inline bool is_nnf() const;
   /// Pure eventuality (Etessami–Holzmann): f ≡ F f syntactically.
-  bool is_eventual() const;
+  inline bool is_eventual() const;
   /// Purely universal: f ≡ G f syntactically.
-  bool is_universal() const;
+  inline bool is_universal() const;
   /// Syntactic safety (no U, F, M in NNF polarity sense).
-  bool is_syntactic_safety() const;
+  inline bool is_syntactic_safety() const;
   /// Syntactic guarantee (co-safety).
-  bool is_syntactic_guarantee() const;
+  inline bool is_syntactic_guarantee() const;
   /// Syntactic obligation (Boolean combination of the two).
-  bool is_syntactic_obligation() const;
+  inline bool is_syntactic_obligation() const;
   /// Number of nodes in the formula tree (not DAG).
-  std::size_t length() const;
+  inline std::size_t length() const;
   /// A 64-bit summary of the propositions in the formula: bit (index % 64)
   /// of each. Formulas with disjoint masks share no proposition.
-  std::uint64_t ap_mask() const;
+  inline std::uint64_t ap_mask() const;
   /// Whether a `true` or `false` node occurs in the formula.
-  bool has_constant() const;
+  inline bool has_constant() const;
 
   friend bool operator==(Formula a, Formula b) { return a.node_ == b.node_; }
   friend bool operator!=(Formula a, Formula b) { return a.node_ != b.node_; }
@@ -141,6 +141,40 @@ struct Proposition {
   /// True for `cls^{...}` propositions (a bound object).
   bool is_bound_object() const { return static_cast<bool>(binding); }
 };
+
+/// An interned node. Created only by the formula factory (formula.cc);
+/// never freed. Defined here so that Formula's accessors inline.
+struct Node {
+  Op op;
+  std::uint32_t id;
+  std::size_t hash;
+  std::vector<const Node*> kids;
+  const Proposition* prop = nullptr;
+  std::uint32_t length = 1;
+  std::uint64_t ap_mask = 0;  // bit (index % 64) of each proposition in the formula
+  bool has_constant = false;  // a true or false node in the formula
+  // Syntactic classes.
+  bool boolean = false, nnf = false, eventual = false, universal = false;
+  bool safety = false, guarantee = false, obligation = false;
+};
+
+Op Formula::kind() const { return node_->op; }
+std::size_t Formula::size() const { return node_->kids.size(); }
+Formula Formula::operator[](std::size_t i) const { return Formula(node_->kids.at(i)); }
+std::uint32_t Formula::id() const { return node_ ? node_->id : UINT32_MAX; }
+bool Formula::is_literal() const {
+  return node_->op == Op::kAp || (node_->op == Op::kNot && node_->kids[0]->op == Op::kAp);
+}
+bool Formula::is_boolean() const { return node_->boolean; }
+bool Formula::is_nnf() const { return node_->nnf; }
+bool Formula::is_eventual() const { return node_->eventual; }
+bool Formula::is_universal() const { return node_->universal; }
+bool Formula::is_syntactic_safety() const { return node_->safety; }
+bool Formula::is_syntactic_guarantee() const { return node_->guarantee; }
+bool Formula::is_syntactic_obligation() const { return node_->obligation; }
+std::size_t Formula::length() const { return node_->length; }
+std::uint64_t Formula::ap_mask() const { return node_->ap_mask; }
+bool Formula::has_constant() const { return node_->has_constant; }
 
 /// Every proposition created so far, in creation order (index order).
 std::vector<const Proposition*> all_propositions();
