@@ -27,7 +27,12 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_path(BUDDY_INCLUDE_DIR bdd.h REQUIRED)
-find_library(BUDDY_LIBRARY bdd REQUIRED)
+# The static archive when present (Debian's libbdd-dev ships it, built as
+# position-independent code): BuDDy's reference counting and operations are
+# called for every guard copy, and direct calls are cheaper than calls
+# through the PLT into a shared object (2.5% fewer instructions translating
+# the robotics formulas around the median).
+find_library(BUDDY_LIBRARY NAMES libbdd.a bdd REQUIRED)
 add_library(buddy::bdd UNKNOWN IMPORTED)
 set_target_properties(buddy::bdd PROPERTIES IMPORTED_LOCATION ${BUDDY_LIBRARY}
                                             INTERFACE_INCLUDE_DIRECTORIES ${BUDDY_INCLUDE_DIR})
