@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <deque>
 #include <map>
+#include <span>
+#include <memory_resource>
 #include <unordered_map>
 #include <vector>
 
@@ -10,21 +12,22 @@
 #include "compiler/automata/letter_set.h"
 #include "compiler/automata/tgba.h"
 #include "compiler/common/flat_map.h"
+#include "compiler/common/scratch.h"
 
 namespace vrpc::automata {
 
 namespace {
 
-using Adj = std::vector<std::vector<std::uint32_t>>;
+using Adj = std::pmr::vector<std::pmr::vector<std::uint32_t>>;
 
 /// Tarjan SCCs over every node of `adj` (iterative); returns the component
-/// of each node.
-std::vector<int> scc_all(const Adj& adj, int& count) {
+/// of each node. Temporaries and result in `mem`.
+std::pmr::vector<int> scc_all(const Adj& adj, int& count, std::pmr::memory_resource* mem) {
   const std::size_t n = adj.size();
-  std::vector<int> index(n, -1), low(n, 0), comp(n, -1);
-  std::vector<bool> on(n, false);
-  std::vector<std::uint32_t> stack;
-  std::vector<std::pair<std::uint32_t, std::size_t>> call;
+  std::pmr::vector<int> index(n, -1, mem), low(n, 0, mem), comp(n, -1, mem);
+  std::pmr::vector<char> on(n, 0, mem);
+  std::pmr::vector<std::uint32_t> stack(mem);
+  std::pmr::vector<std::pair<std::uint32_t, std::size_t>> call(mem);
   int counter = 0;
   count = 0;
   for (std::uint32_t root = 0; root < n; ++root) {
@@ -68,22 +71,22 @@ std::vector<int> scc_all(const Adj& adj, int& count) {
 /// lists the successors of each subset (one per edge), `sets` the states of
 /// `a` in each subset, and `meets(p, i, q, j)` whether edge i of subset p
 /// and edge j of state q of `a` share a letter.
-template <class Meets>
-void weak_colors(const Adj& dadj, const std::vector<std::vector<StateId>>& sets, const Nba& a,
-                 Meets meets, std::vector<bool>& acc, std::vector<bool>& useful) {
+template <class Sets, class Meets>
+void weak_colors(const Adj& dadj, const Sets& sets, const Nba& a, Meets meets,
+                 std::vector<bool>& acc, std::vector<bool>& useful, std::pmr::memory_resource* mem) {
   const std::size_t n = dadj.size();
   int ncomp = 0;
-  std::vector<int> comp = scc_all(dadj, ncomp);
+  std::pmr::vector<int> comp = scc_all(dadj, ncomp, mem);
   // Product nodes (subset, state of a) inside each component; the subsets
   // are sorted, so node (p, q) is offset[p] plus the rank of q in sets[p].
-  std::vector<std::uint32_t> offset(n + 1, 0);
+  std::pmr::vector<std::uint32_t> offset(n + 1, 0, mem);
   for (StateId p = 0; p < n; ++p)
     offset[p + 1] = offset[p] + static_cast<std::uint32_t>(sets[p].size());
-  std::vector<std::pair<StateId, StateId>> pnode;
+  std::pmr::vector<std::pair<StateId, StateId>> pnode(mem);
   pnode.reserve(offset[n]);
   for (StateId p = 0; p < n; ++p)
     for (StateId q : sets[p]) pnode.emplace_back(p, q);
-  Adj padj(pnode.size());
+  Adj padj(pnode.size(), mem);
   for (std::uint32_t i = 0; i < pnode.size(); ++i) {
     auto [p, q] = pnode[i];
     for (std::size_t k = 0; k < dadj[p].size(); ++k) {
@@ -99,24 +102,24 @@ void weak_colors(const Adj& dadj, const std::vector<std::vector<StateId>>& sets,
     }
   }
   int npcomp = 0;
-  std::vector<int> pcomp = scc_all(padj, npcomp);
-  std::vector<bool> pcomp_cycle(npcomp, false), pcomp_acc(npcomp, false);
+  std::pmr::vector<int> pcomp = scc_all(padj, npcomp, mem);
+  std::pmr::vector<char> pcomp_cycle(npcomp, 0, mem), pcomp_acc(npcomp, 0, mem);
   for (std::uint32_t i = 0; i < pnode.size(); ++i) {
     if (a.accepting[pnode[i].second]) pcomp_acc[pcomp[i]] = true;
     for (std::uint32_t j : padj[i])
       if (pcomp[j] == pcomp[i]) pcomp_cycle[pcomp[i]] = true;
   }
-  std::vector<bool> comp_acc(ncomp, false);
+  std::pmr::vector<char> comp_acc(ncomp, 0, mem);
   for (std::uint32_t i = 0; i < pnode.size(); ++i)
     if (pcomp_cycle[pcomp[i]] && pcomp_acc[pcomp[i]]) comp_acc[comp[pnode[i].first]] = true;
-  std::vector<bool> comp_cycle(ncomp, false);
+  std::pmr::vector<char> comp_cycle(ncomp, 0, mem);
   for (StateId p = 0; p < n; ++p)
     for (std::uint32_t t : dadj[p])
       if (comp[t] == comp[p]) comp_cycle[comp[p]] = true;
   // ---- useful states: those reaching an accepting component ----
   // Tarjan numbers components in reverse topological order.
-  std::vector<bool> useful_comp(ncomp, false);
-  std::vector<std::vector<StateId>> members(ncomp);
+  std::pmr::vector<char> useful_comp(ncomp, 0, mem);
+  std::pmr::vector<std::pmr::vector<StateId>> members(ncomp, mem);
   for (StateId p = 0; p < n; ++p) members[comp[p]].push_back(p);
   for (int c = 0; c < ncomp; ++c) {
     bool u = comp_acc[c] && comp_cycle[c];
@@ -130,7 +133,7 @@ void weak_colors(const Adj& dadj, const std::vector<std::vector<StateId>>& sets,
   // the largest odd; a transient component takes that minimum itself, so its
   // (irrelevant) acceptance matches what follows and Moore can merge it.
   const int top = 2 * ncomp + 2;
-  std::vector<int> color(ncomp, top);
+  std::pmr::vector<int> color(ncomp, top, mem);
   for (int c = 0; c < ncomp; ++c) {
     if (!useful_comp[c]) continue;
     int m = top;
@@ -181,31 +184,41 @@ bool beats(const WdbaBound& bound, const Nba& r) {
 /// Dense ids of distinct vectors (the subsets of the subset construction,
 /// the signatures of Moore's refinement), in order of first appearance:
 /// a 64-bit hash of the vector, checked against the stored vector, with
-/// colliding hashes probing on. Cheaper than a std::map of vectors.
+/// colliding hashes probing on. The vectors are stored end to end in one
+/// array (in `mem`): no allocation per vector.
 template <class T>
 class VectorIds {
  public:
-  /// The id of `v`, and whether it is new (then a copy is stored).
-  std::pair<std::uint32_t, bool> get(const std::vector<T>& v) {
+  explicit VectorIds(std::pmr::memory_resource* mem) : data_(mem), start_(1, 0, mem) {}
+
+  /// The id of `v` (a contiguous range of T), and whether it is new (then a
+  /// copy is stored).
+  template <class Range>
+  std::pair<std::uint32_t, bool> get(const Range& v) {
     std::uint64_t h = 0xCBF29CE484222325ull ^ v.size();
     for (const T& x : v) h = (h ^ static_cast<std::uint64_t>(x)) * 0x100000001B3ull;
     if (h == FlatMap<std::uint32_t>::kEmpty) h = 0;
     for (;; h = next_probe_key(h)) {
-      auto [slot, fresh] = ids_.try_emplace(h, static_cast<std::uint32_t>(store_.size()));
+      auto [slot, fresh] = ids_.try_emplace(h, static_cast<std::uint32_t>(size()));
       if (fresh) {
-        store_.push_back(v);
+        data_.insert(data_.end(), v.begin(), v.end());
+        start_.push_back(static_cast<std::uint32_t>(data_.size()));
         return {*slot, true};
       }
-      if (store_[*slot] == v) return {*slot, false};
+      const std::span<const T> old = (*this)[*slot];
+      if (std::equal(old.begin(), old.end(), v.begin(), v.end())) return {*slot, false};
     }
   }
-  std::size_t size() const { return store_.size(); }
-  /// The stored vectors, by id.
-  const std::vector<std::vector<T>>& store() const { return store_; }
+  std::size_t size() const { return start_.size() - 1; }
+  /// The stored vector of an id (valid until the next get()).
+  std::span<const T> operator[](std::size_t id) const {
+    return {data_.data() + start_[id], data_.data() + start_[id + 1]};
+  }
 
  private:
   FlatMap<std::uint32_t> ids_{64};
-  std::vector<std::vector<T>> store_;
+  std::pmr::vector<T> data_;
+  std::pmr::vector<std::uint32_t> start_;  // vector i is data_[start_[i], start_[i+1])
 };
 
 /// minimize_wdba on explicit letter sets, when the guards of `a` depend on
@@ -215,21 +228,23 @@ class VectorIds {
 /// not applicable, else minimize_wdba's answer.
 std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size_t max_states,
                                                          const WdbaBound& bound) {
+  Scratch scratch;
+  std::pmr::memory_resource* mem = scratch.get();
   std::vector<bdd> guards;
   for (const auto& edges : a.out)
     for (const NbaEdge& e : edges) guards.push_back(e.guard);
   std::optional<LetterSpace> space = LetterSpace::of(guards);
   if (!space) return std::nullopt;
   const unsigned words = space->words();
-  std::vector<std::vector<LetterSet>> amask(a.num_states());
+  std::pmr::vector<std::pmr::vector<LetterSet>> amask(a.num_states(), mem);
   for (StateId q = 0; q < a.num_states(); ++q)
     for (const NbaEdge& e : a.out[q]) amask[q].push_back(space->letters(e.guard));
   // ---- subset construction ----
-  VectorIds<StateId> ids;
-  const std::vector<std::vector<StateId>>& sets = ids.store();
-  std::vector<std::vector<std::pair<StateId, LetterSet>>> dout;  // sorted by destination
-  std::deque<StateId> todo;
-  auto get = [&](const std::vector<StateId>& s) -> StateId {
+  VectorIds<StateId> ids(mem);
+  const VectorIds<StateId>& sets = ids;
+  std::pmr::vector<std::pmr::vector<std::pair<StateId, LetterSet>>> dout(mem);  // sorted by destination
+  std::pmr::deque<StateId> todo(mem);
+  auto get = [&](const std::pmr::vector<StateId>& s) -> StateId {
     auto [id, fresh] = ids.get(s);
     if (fresh) {
       dout.emplace_back();
@@ -237,11 +252,11 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
     }
     return id;
   };
-  const StateId initial = get({a.initial});
+  const StateId initial = get(std::pmr::vector<StateId>({a.initial}, mem));
   // Buffers reused from subset to subset.
-  std::vector<std::pair<StateId, const LetterSet*>> edges;
-  std::vector<LetterSet> atoms, seen_guards, next;
-  std::vector<StateId> succ;
+  std::pmr::vector<std::pair<StateId, const LetterSet*>> edges(mem);
+  std::pmr::vector<LetterSet> atoms(mem), seen_guards(mem), next(mem);
+  std::pmr::vector<StateId> succ(mem);
   while (!todo.empty()) {
     if (sets.size() > max_states) return std::optional<Nba>{};
     const StateId p = todo.front();
@@ -289,7 +304,7 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
     }
   }
   const std::size_t n = sets.size();
-  Adj dadj(n);
+  Adj dadj(n, mem);
   for (StateId p = 0; p < n; ++p)
     for (const auto& e : dout[p]) dadj[p].push_back(e.first);
   std::vector<bool> acc, useful;
@@ -298,7 +313,7 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
       [&](StateId p, std::size_t k, StateId q, std::size_t j) {
         return space->intersects(dout[p][k].second, amask[q][j]);
       },
-      acc, useful);
+      acc, useful, mem);
   if (!useful[initial]) {
     Nba empty;
     empty.aps = a.aps;
@@ -322,7 +337,9 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
   std::vector<std::size_t> ncls(n, 0);
   std::vector<long> sig(letters + 1);
   for (;;) {
-    VectorIds<long> of_sig;
+    // On the heap, freed at each round (the signatures of one round take
+    // states x letters words).
+    VectorIds<long> of_sig(std::pmr::new_delete_resource());
     for (StateId p = 0; p < n; ++p) {
       if (!useful[p]) continue;
       std::fill(sig.begin(), sig.end(), -1);
@@ -418,7 +435,8 @@ std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states, WdbaBound
   }
   const std::size_t n = d.num_states();
   // ---- weak acceptance ----
-  Adj dadj(n);
+  Scratch scratch;
+  Adj dadj(n, scratch.get());
   for (StateId p = 0; p < n; ++p)
     for (const NbaEdge& e : d.out[p]) dadj[p].push_back(e.dst);
   std::vector<bool> acc, useful;
@@ -427,7 +445,7 @@ std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states, WdbaBound
       [&](StateId p, std::size_t k, StateId q, std::size_t j) {
         return (a.out[q][j].guard & d.out[p][k].guard) != bddfalse;
       },
-      acc, useful);
+      acc, useful, scratch.get());
   if (!useful[d.initial]) {
     Nba empty;
     empty.aps = a.aps;
