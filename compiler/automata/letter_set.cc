@@ -20,17 +20,20 @@ constexpr std::array<LetterSet, LetterSpace::kMaxVars> kWithVar = make_with_var(
 
 }  // namespace
 
-std::optional<LetterSpace> LetterSpace::of(const std::vector<bdd>& guards) {
-  std::vector<int> roots;
-  roots.reserve(guards.size());
-  for (const bdd& g : guards) roots.push_back(g.id());
-  return of_roots(roots);
+std::optional<LetterSpace> LetterSpace::of(const std::vector<bdd>& guards,
+                                           std::pmr::memory_resource* mem) {
+  LetterSpace sp(mem);
+  sp.stack_.reserve(guards.size());
+  for (const bdd& g : guards) sp.stack_.push_back(g.id());
+  if (!sp.collect_vars()) return std::nullopt;
+  return sp;
 }
 
-std::optional<LetterSpace> LetterSpace::of_roots(const std::vector<int>& roots) {
-  LetterSpace sp;
-  std::vector<int> seen;  // few nodes: a sorted vector beats a hash set
-  std::vector<int> stack(roots);
+bool LetterSpace::collect_vars() {
+  // The visited nodes, in memo_nodes_ (few nodes: a sorted vector beats a
+  // hash set), cleared at the end.
+  std::pmr::vector<int>& seen = memo_nodes_;
+  std::pmr::vector<int>& stack = stack_;
   while (!stack.empty()) {
     const int r = stack.back();
     stack.pop_back();
@@ -39,19 +42,20 @@ std::optional<LetterSpace> LetterSpace::of_roots(const std::vector<int>& roots) 
     if (pos != seen.end() && *pos == r) continue;
     seen.insert(pos, r);
     const int v = ::bdd_var(r);
-    if (std::find(sp.vars_.begin(), sp.vars_.end(), v) == sp.vars_.end()) {
-      if (sp.vars_.size() == kMaxVars) return std::nullopt;
-      sp.vars_.push_back(v);
+    if (std::find(vars_.begin(), vars_.end(), v) == vars_.end()) {
+      if (vars_.size() == kMaxVars) return false;
+      vars_.push_back(v);
     }
     stack.push_back(::bdd_low(r));
     stack.push_back(::bdd_high(r));
   }
-  const auto nv = static_cast<unsigned>(sp.vars_.size());
-  sp.num_letters_ = 1u << nv;
-  sp.words_ = (sp.num_letters_ + 63) / 64;
-  for (unsigned w = 0; w < sp.words_; ++w)
-    sp.all_[w] = sp.num_letters_ >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << sp.num_letters_) - 1;
-  return sp;
+  seen.clear();
+  const auto nv = static_cast<unsigned>(vars_.size());
+  num_letters_ = 1u << nv;
+  words_ = (num_letters_ + 63) / 64;
+  for (unsigned w = 0; w < words_; ++w)
+    all_[w] = num_letters_ >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << num_letters_) - 1;
+  return true;
 }
 
 const LetterSet* LetterSpace::memoized(int node) const {
@@ -65,7 +69,7 @@ LetterSet LetterSpace::letters(const bdd& guard) {
   const int root = guard.id();
   auto known = [&](int r) { return r <= 1 || memoized(r) != nullptr; };
   auto value = [&](int r) { return r == 0 ? LetterSet{} : r == 1 ? all_ : *memoized(r); };
-  std::vector<int>& stack = stack_;
+  std::pmr::vector<int>& stack = stack_;
   stack.assign(1, root);
   while (!stack.empty()) {
     const int r = stack.back();

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory_resource>
 #include <optional>
 #include <vector>
 
@@ -23,10 +24,20 @@ class LetterSpace {
   static constexpr unsigned kMaxVars = 8;
 
   /// The space of the variables the guards depend on, or nullopt when they
-  /// depend on more than kMaxVars.
-  static std::optional<LetterSpace> of(const std::vector<bdd>& guards);
+  /// depend on more than kMaxVars. The space's memo lives in `mem` (which
+  /// must outlive it).
+  static std::optional<LetterSpace> of(
+      const std::vector<bdd>& guards,
+      std::pmr::memory_resource* mem = std::pmr::get_default_resource());
   /// The same from the root node numbers (bdd::id()) of live BDDs.
-  static std::optional<LetterSpace> of_roots(const std::vector<int>& roots);
+  template <class Roots>
+  static std::optional<LetterSpace> of_roots(
+      const Roots& roots, std::pmr::memory_resource* mem = std::pmr::get_default_resource()) {
+    LetterSpace sp(mem);
+    for (int r : roots) sp.stack_.push_back(r);
+    if (!sp.collect_vars()) return std::nullopt;
+    return sp;
+  }
 
   /// The letters of `guard` (a BDD over the space's variables).
   LetterSet letters(const bdd& guard);
@@ -57,9 +68,14 @@ class LetterSpace {
   }
 
  private:
+  explicit LetterSpace(std::pmr::memory_resource* mem)
+      : vars_(mem), memo_nodes_(mem), memo_letters_(mem), stack_(mem) {}
+  /// Collects the variables of the nodes reachable from stack_ (emptied);
+  /// false when there are more than kMaxVars.
+  bool collect_vars();
   bdd build(unsigned lo, unsigned count, const LetterSet& s) const;
 
-  std::vector<int> vars_;
+  std::pmr::vector<int> vars_;
   unsigned num_letters_ = 1, words_ = 1;
   LetterSet all_{};
   /// The letters of a memoized BDD node, or null.
@@ -67,9 +83,9 @@ class LetterSpace {
 
   // BDD node -> letters, as a sorted vector (guards have few nodes: no
   // allocation per node, unlike a hash map).
-  std::vector<int> memo_nodes_;
-  std::vector<LetterSet> memo_letters_;
-  std::vector<int> stack_;  ///< letters()'s work stack, kept between calls
+  std::pmr::vector<int> memo_nodes_;
+  std::pmr::vector<LetterSet> memo_letters_;
+  std::pmr::vector<int> stack_;  ///< work stack, kept between calls
 };
 
 }  // namespace vrpc::automata

@@ -7,6 +7,7 @@
 
 #include "compiler/automata/bdd_dict.h"
 #include "compiler/automata/letter_set.h"
+#include "compiler/common/scratch.h"
 
 namespace vrpc::automata {
 
@@ -32,24 +33,29 @@ std::optional<Simulation> explicit_simulation(const std::vector<std::vector<Tgba
                                               unsigned k, const std::vector<unsigned>& label) {
   const std::size_t n = succ.size();
   // Each round tests every pair of states against every pair of their edges.
-  std::vector<int> guards;
+  std::size_t num_edges = 0;
+  for (const auto& edges : succ) num_edges += edges.size();
+  if (n > 64 || num_edges > 400) return std::nullopt;
+  Scratch scratch;
+  std::pmr::memory_resource* mem = scratch.get();
+  std::pmr::vector<int> guards(mem);
+  guards.reserve(num_edges);
   for (const auto& edges : succ)
     for (const TgbaEdge& e : edges) guards.push_back(e.guard.id());
-  if (n > 64 || guards.size() > 400) return std::nullopt;
-  std::optional<LetterSpace> space = LetterSpace::of_roots(guards);
+  std::optional<LetterSpace> space = LetterSpace::of_roots(guards, mem);
   if (!space) return std::nullopt;
   const unsigned words = space->words();
   const Marks kmask = k >= 64 ? ~Marks{0} : (Marks{1} << k) - 1;
   // The letters of every edge, state after state (edge j of s at first[s] + j).
-  std::vector<std::uint32_t> first(n + 1, 0);
+  std::pmr::vector<std::uint32_t> first(n + 1, 0, mem);
   for (std::size_t s = 0; s < n; ++s)
     first[s + 1] = first[s] + static_cast<std::uint32_t>(succ[s].size());
-  std::vector<LetterSet> mask;
+  std::pmr::vector<LetterSet> mask(mem);
   mask.reserve(first[n]);
   for (std::size_t s = 0; s < n; ++s)
     for (const TgbaEdge& e : succ[s]) mask.push_back(space->letters(e.guard));
   // rel[s * n + t]: t simulates s.
-  std::vector<char> rel(n * n, 1);
+  std::pmr::vector<char> rel(n * n, 1, mem);
   auto simulates = [&](std::size_t s, std::size_t t) {
     if (!label.empty() && (label[s] & ~label[t]) != 0) return false;
     for (std::size_t i = 0; i < succ[s].size(); ++i) {
@@ -69,7 +75,7 @@ std::optional<Simulation> explicit_simulation(const std::vector<std::vector<Tgba
   // relation containing the greatest simulation, so in-place removal
   // reaches the same fixpoint); after the first pass, only the pairs of
   // states with a successor whose row changed are tested again.
-  std::vector<char> dirty(n, 1), next_dirty(n);
+  std::pmr::vector<char> dirty(n, 1, mem), next_dirty(n, 0, mem);
   for (bool first_pass = true;; first_pass = false) {
     std::fill(next_dirty.begin(), next_dirty.end(), 0);
     bool changed = false;
@@ -89,7 +95,7 @@ std::optional<Simulation> explicit_simulation(const std::vector<std::vector<Tgba
   }
   Simulation res;
   res.cls.assign(n, 0);
-  std::vector<std::size_t> rep;
+  std::pmr::vector<std::size_t> rep(mem);
   for (std::size_t s = 0; s < n; ++s) {
     std::size_t c = 0;
     while (c < rep.size() && !(rel[s * n + rep[c]] && rel[rep[c] * n + s])) ++c;

@@ -233,7 +233,7 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
   std::vector<bdd> guards;
   for (const auto& edges : a.out)
     for (const NbaEdge& e : edges) guards.push_back(e.guard);
-  std::optional<LetterSpace> space = LetterSpace::of(guards);
+  std::optional<LetterSpace> space = LetterSpace::of(guards, mem);
   if (!space) return std::nullopt;
   const unsigned words = space->words();
   std::pmr::vector<std::pmr::vector<LetterSet>> amask(a.num_states(), mem);

@@ -6,6 +6,7 @@
 #include <cassert>
 #include <deque>
 #include <mutex>
+#include <span>
 #include <stdexcept>
 #include <unordered_map>
 #include <vector>
@@ -22,15 +23,17 @@ struct Key {
   const Proposition* prop;
 };
 
-std::size_t hash_of(Op op, const std::vector<const Node*>& kids, const Proposition* prop) {
+std::size_t hash_of(Op op, std::span<const Node* const> kids, const Proposition* prop) {
   std::size_t h = std::hash<int>()(static_cast<int>(op)) * 0x9E3779B97F4A7C15ull;
   h ^= std::hash<const void*>()(prop) + 0x9E3779B9 + (h << 6) + (h >> 2);
   for (const Node* k : kids) h ^= std::hash<const void*>()(k) + 0x9E3779B9 + (h << 6) + (h >> 2);
   return h;
 }
 
-bool same_node(const Node* a, const Node* b) {
-  return a->hash == b->hash && a->op == b->op && a->prop == b->prop && a->kids == b->kids;
+bool same_node(const Node* a, std::size_t hash, Op op, std::span<const Node* const> kids,
+               const Proposition* prop) {
+  return a->hash == hash && a->op == op && a->prop == prop &&
+         std::equal(a->kids.begin(), a->kids.end(), kids.begin(), kids.end());
 }
 
 }  // namespace
@@ -52,14 +55,16 @@ struct Factory {
     return *f;
   }
 
-  Formula intern(Op op, std::vector<const Node*> kids, const Proposition* prop) {
-    Node probe{op, 0, hash_of(op, kids, prop), std::move(kids), prop};
+  /// The node (op, kids, prop), created when new (the kids are copied only
+  /// then: most calls find an existing node).
+  Formula intern(Op op, std::span<const Node* const> kids, const Proposition* prop) {
+    const std::size_t hash = hash_of(op, kids, prop);
     std::lock_guard<std::mutex> lock(mu);
-    std::uint64_t key = probe.hash == FlatMap<const Node*>::kEmpty ? 0 : probe.hash;
+    std::uint64_t key = hash == FlatMap<const Node*>::kEmpty ? 0 : hash;
     for (const Node** found; (found = table.find(key)); key = next_probe_key(key))
-      if (same_node(*found, &probe)) return Formula(*found);
-    probe.id = static_cast<std::uint32_t>(nodes.size());
-    nodes.push_back(std::move(probe));
+      if (same_node(*found, hash, op, kids, prop)) return Formula(*found);
+    nodes.push_back(Node{op, static_cast<std::uint32_t>(nodes.size()), hash,
+                         std::vector<const Node*>(kids.begin(), kids.end()), prop});
     Node* n = &nodes.back();
     classify(*n);
     table.try_emplace(key, n);
@@ -248,23 +253,27 @@ Formula Formula::Not(Formula f) {
     case Op::kTrue: return ff();
     case Op::kFalse: return tt();
     case Op::kNot: return f[0];
-    default: return Factory::get().intern(Op::kNot, {f.node_}, nullptr);
+    default: const Node* kids[] = {f.node_};
+  return Factory::get().intern(Op::kNot, kids, nullptr);
   }
 }
 
 Formula Formula::X(Formula f) {
   if (f.is_constant()) return f;
-  return Factory::get().intern(Op::kX, {f.node_}, nullptr);
+  const Node* kids[] = {f.node_};
+  return Factory::get().intern(Op::kX, kids, nullptr);
 }
 
 Formula Formula::F(Formula f) {
   if (f.is_constant() || f.kind() == Op::kF) return f;
-  return Factory::get().intern(Op::kF, {f.node_}, nullptr);
+  const Node* kids[] = {f.node_};
+  return Factory::get().intern(Op::kF, kids, nullptr);
 }
 
 Formula Formula::G(Formula f) {
   if (f.is_constant() || f.kind() == Op::kG) return f;
-  return Factory::get().intern(Op::kG, {f.node_}, nullptr);
+  const Node* kids[] = {f.node_};
+  return Factory::get().intern(Op::kG, kids, nullptr);
 }
 
 Formula Formula::And(std::vector<Formula> fs) { return make(Op::kAnd, std::move(fs)); }
@@ -278,14 +287,16 @@ Formula Formula::Xor(Formula a, Formula b) {
   if (b.is_tt()) return Not(a);
   if (Not(a) == b) return tt();
   if (b < a) std::swap(a, b);
-  return Factory::get().intern(Op::kXor, {a.node_, b.node_}, nullptr);
+  const Node* kids[] = {a.node_, b.node_};
+  return Factory::get().intern(Op::kXor, kids, nullptr);
 }
 
 Formula Formula::Implies(Formula a, Formula b) {
   if (a.is_tt()) return b;
   if (a.is_ff() || b.is_tt() || a == b) return tt();
   if (b.is_ff()) return Not(a);
-  return Factory::get().intern(Op::kImplies, {a.node_, b.node_}, nullptr);
+  const Node* kids[] = {a.node_, b.node_};
+  return Factory::get().intern(Op::kImplies, kids, nullptr);
 }
 
 Formula Formula::Equiv(Formula a, Formula b) {
@@ -296,35 +307,40 @@ Formula Formula::Equiv(Formula a, Formula b) {
   if (b.is_ff()) return Not(a);
   if (Not(a) == b) return ff();
   if (b < a) std::swap(a, b);
-  return Factory::get().intern(Op::kEquiv, {a.node_, b.node_}, nullptr);
+  const Node* kids[] = {a.node_, b.node_};
+  return Factory::get().intern(Op::kEquiv, kids, nullptr);
 }
 
 Formula Formula::U(Formula a, Formula b) {
   if (b.is_constant() || a == b) return b;
   if (a.is_ff()) return b;
   if (a.is_tt()) return F(b);
-  return Factory::get().intern(Op::kU, {a.node_, b.node_}, nullptr);
+  const Node* kids[] = {a.node_, b.node_};
+  return Factory::get().intern(Op::kU, kids, nullptr);
 }
 
 Formula Formula::R(Formula a, Formula b) {
   if (b.is_constant() || a == b) return b;
   if (a.is_tt()) return b;
   if (a.is_ff()) return G(b);
-  return Factory::get().intern(Op::kR, {a.node_, b.node_}, nullptr);
+  const Node* kids[] = {a.node_, b.node_};
+  return Factory::get().intern(Op::kR, kids, nullptr);
 }
 
 Formula Formula::W(Formula a, Formula b) {
   if (b.is_tt() || a.is_tt()) return tt();
   if (a.is_ff() || a == b) return b;
   if (b.is_ff()) return G(a);
-  return Factory::get().intern(Op::kW, {a.node_, b.node_}, nullptr);
+  const Node* kids[] = {a.node_, b.node_};
+  return Factory::get().intern(Op::kW, kids, nullptr);
 }
 
 Formula Formula::M(Formula a, Formula b) {
   if (b.is_ff() || a.is_ff()) return ff();
   if (a.is_tt() || a == b) return b;
   if (b.is_tt()) return F(a);
-  return Factory::get().intern(Op::kM, {a.node_, b.node_}, nullptr);
+  const Node* kids[] = {a.node_, b.node_};
+  return Factory::get().intern(Op::kM, kids, nullptr);
 }
 
 Formula Formula::make(Op op, std::vector<Formula> c) {
@@ -355,8 +371,9 @@ Formula Formula::make(Op op, std::vector<Formula> c) {
   }
   const Op absorbing = op == Op::kAnd ? Op::kFalse : Op::kTrue;
   const Op neutral = op == Op::kAnd ? Op::kTrue : Op::kFalse;
-  std::vector<const Node*> kids;
-  kids.reserve(c.size());
+  // A buffer kept between calls (make does not reenter itself).
+  thread_local std::vector<const Node*> kids;
+  kids.clear();
   for (Formula f : c) {
     if (!f) throw std::invalid_argument("null formula in n-ary operator");
     if (f.kind() == absorbing) return f;
@@ -374,7 +391,7 @@ Formula Formula::make(Op op, std::vector<Formula> c) {
       return Formula(Factory::get().intern(absorbing, {}, nullptr));
   if (kids.empty()) return Factory::get().intern(neutral, {}, nullptr);
   if (kids.size() == 1) return Formula(kids[0]);
-  return Factory::get().intern(op, std::move(kids), nullptr);
+  return Factory::get().intern(op, kids, nullptr);
 }
 
 std::vector<Formula> Formula::children() const {
