@@ -114,6 +114,15 @@ Nba reduce_ba(const Nba& b, bool reverse = false, bool reduced = false) {
 Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
                    bool check_children);
 
+/// The number of accepting SCCs of `t` (with a cycle and every mark).
+int accepting_sccs(const Tgba& t) {
+  const SccInfo info = compute_sccs(t);
+  int n = 0;
+  for (int c = 0; c < info.count; ++c)
+    n += info.has_cycle[c] && (info.marks[c] & t.all_sets()) == t.all_sets();
+  return n;
+}
+
 /// Largest state-based automaton that gets reverse simulation (its cost
 /// grows fast with the number of classes).
 constexpr std::size_t kReverseMax = 100;
@@ -372,11 +381,13 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
     std::vector<unsigned> order;
     for (unsigned i = 0; i < t.num_sets; ++i) order.push_back(i);
     std::vector<std::vector<unsigned>> orders;
+    bool every_order = false;  // every permutation of the sets is tried
     if (t.num_states() > 64 || t.num_states() == 1) {
       orders.push_back(order);
     } else if (t.num_sets <= 3 || (t.num_sets == 4 && t.num_states() <= 24)) {
       do orders.push_back(order);
       while (std::next_permutation(order.begin(), order.end()));
+      every_order = true;
     } else {
       orders.push_back(order);
       std::reverse(order.begin(), order.end());
@@ -408,8 +419,11 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
       if (b.num_states() <= t.num_states()) break;  // as small as the TGBA: good enough
     }
     // Each accepting SCC with its own order (the global orders above tie
-    // the SCCs together, and above 3 sets try only two orders).
-    if (b.num_states() > t.num_states() && t.num_states() > 1 && t.num_states() <= 64)
+    // the SCCs together, and above 3 sets try only two orders). With every
+    // order tried and one accepting SCC, its result is one of theirs (the
+    // order of the other SCCs' edges does not matter).
+    if (b.num_states() > t.num_states() && t.num_states() > 1 && t.num_states() <= 64 &&
+        !(every_order && accepting_sccs(t) <= 1))
       if (std::optional<Nba> d = degeneralize_per_scc(t); d && !tried_before(*d))
         keep_if_smaller(*d);
     if (reverse && b.num_states() > 1 && b.num_states() <= kReverseMax)
