@@ -5,6 +5,7 @@
 #include <cassert>
 #include <cstdint>
 #include <deque>
+#include <span>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -23,6 +24,26 @@ using ltl::Op;
 
 using Cube = IsopCube;
 
+/// A cover as cubes end to end: cube i is lits[ends[i - 1], ends[i]) (no
+/// allocation per cube; reused from state to state).
+struct Cover {
+  std::vector<std::pair<int, bool>> lits;
+  std::vector<std::uint32_t> ends;
+  void clear() {
+    lits.clear();
+    ends.clear();
+  }
+  void push_back(const Cube& c) {
+    lits.insert(lits.end(), c.begin(), c.end());
+    ends.push_back(static_cast<std::uint32_t>(lits.size()));
+  }
+  std::size_t size() const { return ends.size(); }
+  std::span<const std::pair<int, bool>> operator[](std::size_t i) const {
+    const std::uint32_t b = i == 0 ? 0 : ends[i - 1];
+    return {lits.data() + b, lits.data() + ends[i]};
+  }
+};
+
 /// Minato–Morreale irredundant sum of products of the interval [lo, hi]
 /// (lo <= f <= hi). The recursion is memoized on (lo, hi), since sub-BDDs
 /// are shared; cubes are then emitted by walking the memoized recursion
@@ -35,7 +56,7 @@ class Isop {
   /// be positive unate in the variables from `positive_from` on (as the
   /// expansions are in the next and promise variables), which saves
   /// operations whose results are then known.
-  void run(const bdd& lo, const bdd& hi, int positive_from, std::vector<Cube>& cover) {
+  void run(const bdd& lo, const bdd& hi, int positive_from, Cover& cover) {
     positive_from_ = positive_from;
     // The cover depends only on the BDDs (cubes are over variable indices),
     // so the memo is shared by all translations; it is dropped when large.
@@ -95,7 +116,7 @@ class Isop {
     return e.result;
   }
 
-  void emit(const bdd& lo, const bdd& hi, Cube& prefix, std::vector<Cube>& cover) {
+  void emit(const bdd& lo, const bdd& hi, Cube& prefix, Cover& cover) {
     if (lo == bddfalse) return;
     if (hi == bddtrue) {
       cover.push_back(prefix);
@@ -136,7 +157,7 @@ class TruthIsop {
   /// Appends the irredundant cover of `f` to `cover` and returns true, or
   /// returns false (nothing appended) when `f` depends on more than
   /// kMaxVars variables. `positive_from` as for Isop::run.
-  bool run(const bdd& f, int positive_from, std::vector<Cube>& cover) {
+  bool run(const bdd& f, int positive_from, Cover& cover) {
     vars_.clear();
     // (BuDDy gives false as the support of a constant.)
     for (bdd s = bdd_support(f); s != bddtrue && s != bddfalse; s = bdd_high(s)) {
@@ -152,8 +173,8 @@ class TruthIsop {
     top_ = 0;
     Word* t = alloc(k_);
     fill(f.id(), k_, t);
-    Cube prefix;
-    compute(t, t, k_, prefix, cover, alloc(k_));
+    prefix_.clear();
+    compute(t, t, k_, prefix_, cover, alloc(k_));
     return true;
   }
 
@@ -220,7 +241,7 @@ class TruthIsop {
 
   // The recursion on tables of n positions (one word up to 6: compute1);
   // writes the cover's table into r (words(n) words).
-  void compute(const Word* lo, const Word* hi, int n, Cube& prefix, std::vector<Cube>& cover,
+  void compute(const Word* lo, const Word* hi, int n, Cube& prefix, Cover& cover,
                Word* r) {
     if (n <= 6) {
       r[0] = compute1(lo[0], hi[0], n, prefix, cover);
@@ -272,7 +293,7 @@ class TruthIsop {
   }
 
   // The recursion on one word: positions below n.
-  Word compute1(Word lo, Word hi, int n, Cube& prefix, std::vector<Cube>& cover) {
+  Word compute1(Word lo, Word hi, int n, Cube& prefix, Cover& cover) {
     if (lo == 0) return 0;
     if (hi == ~Word{0}) {
       cover.push_back(prefix);
@@ -301,6 +322,7 @@ class TruthIsop {
   }
 
   int k_ = 0, positive_from_ = INT32_MAX;
+  Cube prefix_;            // the literals above the current recursion
   std::vector<int> vars_;  // the support, in BDD order
   std::vector<Word> arena_;
   std::size_t top_ = 0;
@@ -338,10 +360,12 @@ class Translator {
       todo.pop_front();
       Formula sf = state_formula_[s];
       bdd expansion = tr(sf);
-      std::vector<Cube> cubes;
+      Cover& cubes = cubes_;
+      cubes.clear();
       if (!truth_isop_.run(expansion, base_, cubes))
         shared_isop().run(expansion, expansion, base_, cubes);
-      for (const Cube& c : cubes) {
+      for (std::size_t ci = 0; ci < cubes.size(); ++ci) {
+        const std::span<const std::pair<int, bool>> c = cubes[ci];
         bdd guard = bddtrue;
         std::vector<Formula> next;
         Marks promised = 0;
@@ -496,6 +520,7 @@ class Translator {
 
   bool simplify_states_;
   TruthIsop truth_isop_;
+  Cover cubes_;  // the cubes of the state being expanded
   std::vector<Formula>* deferred_;
   Formula root_;
   std::vector<Formula> aps_;
@@ -525,11 +550,13 @@ Tgba ltl_to_tgba(Formula f, bool simplify_states, std::vector<Formula>& state_fo
 
 std::vector<IsopCube> irredundant_cover(const bdd& f, int positive_from, bool truth_tables) {
   ensure_bdd_init();
-  std::vector<IsopCube> cover;
+  Cover cover;
   TruthIsop tt;
   if (!truth_tables || !tt.run(f, positive_from, cover))
     shared_isop().run(f, f, positive_from, cover);
-  return cover;
+  std::vector<IsopCube> out;
+  for (std::size_t i = 0; i < cover.size(); ++i) out.emplace_back(cover[i].begin(), cover[i].end());
+  return out;
 }
 
 void resolve_deferred_names(std::vector<std::string>& names,
