@@ -6,6 +6,7 @@
 #include <map>
 
 #include "compiler/common/flat_map.h"
+#include "compiler/common/scratch.h"
 
 namespace vrpc::automata {
 
@@ -20,13 +21,14 @@ std::vector<Marks> implied_sets(const Tgba& a, const SccInfo& info) {
   std::vector<Marks> add(info.count, 0);
   if (k < 2) return add;
   const std::size_t n = a.num_states();
-  std::vector<std::vector<Marks>> edges(info.count);
+  Scratch scratch;
+  std::pmr::vector<std::pmr::vector<Marks>> edges(info.count, scratch.get());
   for (StateId s = 0; s < n; ++s)
     for (const TgbaEdge& e : a.out[s])
       if (info.scc_of[s] >= 0 && info.scc_of[s] == info.scc_of[e.dst])
         edges[info.scc_of[s]].push_back(e.acc);
   for (int c = 0; c < info.count; ++c) {
-    std::vector<Marks>& es = edges[c];
+    std::pmr::vector<Marks>& es = edges[c];
     if (es.empty()) continue;
     for (unsigned j = 0; j < k; ++j) {
       const Marks bj = Marks{1} << j;
@@ -95,9 +97,10 @@ Nba degen_core(const Tgba& a, const SccInfo& info, const std::vector<Marks>& imp
     return info.has_cycle[c] && (info.marks[c] & all) == all;
   };
   FlatMap<StateId> id(2 * a.num_states());  // (state << 32 | level) -> state of r
-  std::vector<std::pair<StateId, unsigned>> of;
-  std::vector<int> cached(a.num_states(), -1);
-  std::deque<StateId> todo;
+  Scratch scratch;
+  std::pmr::vector<std::pair<StateId, unsigned>> of(scratch.get());
+  std::pmr::vector<int> cached(a.num_states(), -1, scratch.get());
+  std::pmr::deque<StateId> todo(scratch.get());
   auto get = [&](StateId q, unsigned lvl) {
     auto [slot, fresh] = id.try_emplace((std::uint64_t{q} << 32) | lvl, 0);
     if (fresh) {

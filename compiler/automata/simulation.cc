@@ -246,12 +246,13 @@ Tgba direct_simulation_impl(const Tgba& a, Tgba* movable) {
   // Quotient: each class takes the edges of its first state.
   std::vector<StateId> rep;
   Tgba r = quotient_states(a, cls, num_classes, rep);
+  std::vector<bdd> pruned;  // the pruned guards of one state's edges
   for (std::size_t c = 0; c < num_classes; ++c) {
     r.out[c].reserve(a.out[rep[c]].size());
     for (const TgbaEdge& e : a.out[rep[c]])
       r.add_edge(static_cast<StateId>(c), static_cast<StateId>(cls[e.dst]), e.guard, e.acc);
     auto& edges = r.out[c];
-    std::vector<bdd> pruned;
+    pruned.clear();
     for (const TgbaEdge& e : edges) {
       bdd g = e.guard;
       for (const TgbaEdge& o : edges) {
@@ -315,8 +316,9 @@ Tgba reverse_simulation(const Tgba& a, bool state_based) {
   for (StateId s = 0; s < n; ++s)
     for (const TgbaEdge& e : a.out[s])
       r.add_edge(static_cast<StateId>(cls[s]), static_cast<StateId>(cls[e.dst]), e.guard, e.acc);
+  std::vector<bdd> pruned;  // the pruned guards of one state's edges
   for (auto& edges : r.out) {
-    std::vector<bdd> pruned;
+    pruned.clear();
     for (const TgbaEdge& e : edges) {
       bdd g = e.guard;
       for (const TgbaEdge& o : edges)

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cassert>
+#include <memory_resource>
+
+#include "compiler/common/scratch.h"
 
 namespace vrpc::automata {
 
@@ -136,13 +139,14 @@ Usefulness usefulness(const Tgba& a) {
   u.useful.assign(info.count, false);
   u.accepting.assign(info.count, false);
   // The reachable states grouped by component (a counting sort).
-  std::vector<std::uint32_t> start(info.count + 1, 0);
+  Scratch scratch;
+  std::pmr::vector<std::uint32_t> start(info.count + 1, 0, scratch.get());
   for (StateId s = 0; s < a.num_states(); ++s)
     if (info.scc_of[s] >= 0) ++start[info.scc_of[s] + 1];
   for (int c = 0; c < info.count; ++c) start[c + 1] += start[c];
-  std::vector<StateId> members(start[info.count]);
+  std::pmr::vector<StateId> members(start[info.count], scratch.get());
   {
-    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    std::pmr::vector<std::uint32_t> fill(start.begin(), start.end() - 1, scratch.get());
     for (StateId s = 0; s < a.num_states(); ++s)
       if (info.scc_of[s] >= 0) members[fill[info.scc_of[s]]++] = s;
   }
@@ -187,7 +191,8 @@ Tgba filter(const Tgba& a, const Usefulness& u) {
   r.aps = a.aps;
   r.num_sets = a.num_sets;
   r.out.reserve(a.num_states());
-  std::vector<StateId> map(a.num_states(), UINT32_MAX);
+  Scratch scratch;
+  std::pmr::vector<StateId> map(a.num_states(), UINT32_MAX, scratch.get());
   // Keep the original order of the kept states (deterministic output).
   for (StateId s = 0; s < a.num_states(); ++s)
     if (info.scc_of[s] >= 0 && u.useful[info.scc_of[s]]) {
