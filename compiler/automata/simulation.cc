@@ -15,13 +15,14 @@ namespace {
 
 /// The greatest simulation of the states of a graph given by `succ` (per
 /// state, its edges): `cls[s]` is the class of s under mutual simulation
-/// and `sim[i][j]` says class j simulates class i. States with different
+/// and `simulates(i, j)` says class j simulates class i. States with different
 /// `label` never simulate each other in the direction where the simulating
 /// state lacks a label bit (labels must be included).
 struct Simulation {
   std::vector<std::size_t> cls;
-  std::vector<std::vector<bool>> sim;
+  std::vector<char> sim;  // row-major, num_classes x num_classes
   std::size_t num_classes = 1;
+  bool simulates(std::size_t i, std::size_t j) const { return sim[i * num_classes + j] != 0; }
 };
 
 /// The same greatest simulation as compute_simulation, computed on explicit
@@ -103,9 +104,10 @@ std::optional<Simulation> explicit_simulation(const std::vector<std::vector<Tgba
     res.cls[s] = c;
   }
   res.num_classes = rep.size();
-  res.sim.assign(rep.size(), std::vector<bool>(rep.size(), false));
+  res.sim.assign(rep.size() * rep.size(), 0);
   for (std::size_t i = 0; i < rep.size(); ++i)
-    for (std::size_t j = 0; j < rep.size(); ++j) res.sim[i][j] = rel[rep[i] * n + rep[j]] != 0;
+    for (std::size_t j = 0; j < rep.size(); ++j)
+      res.sim[i * rep.size() + j] = rel[rep[i] * n + rep[j]];
   return res;
 }
 
@@ -146,8 +148,8 @@ Simulation compute_simulation(const std::vector<std::vector<TgbaEdge>>& succ, un
   std::vector<std::size_t>& cls = res.cls;
   cls.assign(n, 0);
   std::size_t& num_classes = res.num_classes;
-  std::vector<std::vector<bool>>& sim = res.sim;
-  sim.assign(1, std::vector<bool>(1, true));
+  std::vector<char>& sim = res.sim;  // num_classes x num_classes
+  sim.assign(1, 1);
   std::vector<bdd> sig(n);
   for (;;) {
     need_vars(fixed + num_classes);
@@ -156,7 +158,7 @@ Simulation compute_simulation(const std::vector<std::vector<TgbaEdge>>& succ, un
     for (std::size_t i = 0; i < num_classes; ++i) {
       vars.clear();
       for (std::size_t j = 0; j < num_classes; ++j)
-        if (sim[i][j]) vars.push_back(class_var(j));
+        if (sim[i * num_classes + j]) vars.push_back(class_var(j));
       rel[i] = bdd_makeset(vars.data(), static_cast<int>(vars.size()));
     }
     for (StateId s = 0; s < n; ++s) {
@@ -178,11 +180,11 @@ Simulation compute_simulation(const std::vector<std::vector<TgbaEdge>>& succ, un
     // fixpoint), so only pairs related in the previous round are tested.
     std::vector<std::size_t> old_class(nc);
     for (StateId s = 0; s < n; ++s) old_class[ncls[s]] = cls[s];
-    std::vector<std::vector<bool>> nsim(nc, std::vector<bool>(nc, false));
+    std::vector<char> nsim(nc * nc, 0);
     for (std::size_t i = 0; i < nc; ++i)
       for (std::size_t j = 0; j < nc; ++j)
-        nsim[i][j] = i == j || (sim[old_class[i]][old_class[j]] &&
-                                bdd_imp(class_sig[i], class_sig[j]) == bddtrue);
+        nsim[i * nc + j] = i == j || (sim[old_class[i] * num_classes + old_class[j]] &&
+                                      bdd_imp(class_sig[i], class_sig[j]) == bddtrue);
     // The class numbering follows the state order, so an unchanged
     // partition gives identical vectors.
     bool stable = nc == num_classes && ncls == cls && nsim == sim;
@@ -229,7 +231,7 @@ bool quotient_is_identity(const Tgba& a, const Simulation& simres) {
   for (const auto& edges : a.out)
     for (const TgbaEdge& e : edges)
       for (const TgbaEdge& o : edges)
-        if (&o != &e && (o.acc & e.acc) == e.acc && simres.sim[e.dst][o.dst]) return false;
+        if (&o != &e && (o.acc & e.acc) == e.acc && simres.simulates(e.dst, o.dst)) return false;
   return true;
 }
 
@@ -240,7 +242,6 @@ Tgba direct_simulation_impl(const Tgba& a, Tgba* movable) {
   Simulation simres = compute_simulation(a.out, k, {}, 0);
   if (movable && quotient_is_identity(a, simres)) return std::move(*movable);
   const std::vector<std::size_t>& cls = simres.cls;
-  const std::vector<std::vector<bool>>& sim = simres.sim;
   const std::size_t num_classes = simres.num_classes;
 
   // Quotient: each class takes the edges of its first state.
@@ -257,8 +258,8 @@ Tgba direct_simulation_impl(const Tgba& a, Tgba* movable) {
       bdd g = e.guard;
       for (const TgbaEdge& o : edges) {
         if (&o == &e || (o.acc & e.acc) != e.acc) continue;
-        bool dominated =
-            (o.dst != e.dst && sim[e.dst][o.dst]) || (o.dst == e.dst && o.acc != e.acc);
+        bool dominated = (o.dst != e.dst && simres.simulates(e.dst, o.dst)) ||
+                         (o.dst == e.dst && o.acc != e.acc);
         if (dominated) g -= o.guard;
       }
       pruned.push_back(g);

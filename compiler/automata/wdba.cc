@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <deque>
 #include <map>
-#include <span>
 #include <memory_resource>
+#include <span>
 #include <unordered_map>
 #include <vector>
 
@@ -73,7 +73,8 @@ std::pmr::vector<int> scc_all(const Adj& adj, int& count, std::pmr::memory_resou
 /// and edge j of state q of `a` share a letter.
 template <class Sets, class Meets>
 void weak_colors(const Adj& dadj, const Sets& sets, const Nba& a, Meets meets,
-                 std::vector<bool>& acc, std::vector<bool>& useful, std::pmr::memory_resource* mem) {
+                 std::vector<bool>& acc, std::vector<bool>& useful,
+                 std::pmr::memory_resource* mem) {
   const std::size_t n = dadj.size();
   int ncomp = 0;
   std::pmr::vector<int> comp = scc_all(dadj, ncomp, mem);
@@ -242,7 +243,8 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
   // ---- subset construction ----
   VectorIds<StateId> ids(mem);
   const VectorIds<StateId>& sets = ids;
-  std::pmr::vector<std::pmr::vector<std::pair<StateId, LetterSet>>> dout(mem);  // sorted by destination
+  std::pmr::vector<std::pmr::vector<std::pair<StateId, LetterSet>>> dout(
+      mem);  // sorted by destination
   std::pmr::deque<StateId> todo(mem);
   auto get = [&](const std::pmr::vector<StateId>& s) -> StateId {
     auto [id, fresh] = ids.get(s);
