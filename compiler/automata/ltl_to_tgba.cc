@@ -60,31 +60,44 @@ class Isop {
     positive_from_ = positive_from;
     // The cover depends only on the BDDs (cubes are over variable indices),
     // so the memo is shared by all translations; it is dropped when large.
-    if (entries_.size() > kMaxMemo) {
-      entries_.clear();
-      index_.clear(64);
-    }
-    compute(lo, hi);
+    if (entries_.size() > kMaxMemo) clear();
+    compute(lo.id(), hi.id());
     Cube prefix;
-    emit(lo, hi, prefix, cover);
+    emit(lo.id(), hi.id(), prefix, cover);
   }
+
+  ~Isop() { clear(); }
 
  private:
+  // On BuDDy node numbers: every node an entry stores holds one reference
+  // (taken once, dropped with the memo), so the recursion pays no reference
+  // updates for temporaries but the two unions it builds. Children of a
+  // referenced node need none (the garbage collector marks from roots).
   struct Entry {
-    bdd lo, hi;  // the key, kept alive so that its node ids stay valid
-    bdd result;
+    int lo, hi;  // the key
+    int result;
     int var = 0;
-    bdd lo0, hi0, lo1, hi1, los, his;  // the three sub-intervals
+    int lo0, hi0, lo1, hi1, los, his;  // the three sub-intervals
   };
 
-  static std::uint64_t key(const bdd& lo, const bdd& hi) {
-    return (std::uint64_t{static_cast<std::uint32_t>(lo.id())} << 32) |
-           static_cast<std::uint32_t>(hi.id());
+  static int ref(int f) { return ::bdd_addref(f); }
+
+  void clear() {
+    for (const Entry& e : entries_)
+      for (int f : {e.lo, e.hi, e.result, e.lo0, e.hi0, e.lo1, e.hi1, e.los, e.his})
+        ::bdd_delref(f);
+    entries_.clear();
+    index_.clear(64);
   }
 
-  bdd compute(const bdd& lo, const bdd& hi) {
-    if (lo == bddfalse) return bddfalse;
-    if (hi == bddtrue) return bddtrue;
+  static std::uint64_t key(int lo, int hi) {
+    return (std::uint64_t{static_cast<std::uint32_t>(lo)} << 32) | static_cast<std::uint32_t>(hi);
+  }
+
+  /// The cover's BDD (held by its entry, or a constant).
+  int compute(int lo, int hi) {
+    if (lo == 0) return 0;
+    if (hi == 1) return 1;
     // The entry is filled in place (a deque does not move its elements when
     // the recursion appends); sub-intervals are strictly lower in the BDDs,
     // so the recursion never meets this unfinished entry.
@@ -92,33 +105,39 @@ class Isop {
     auto [slot, inserted] = index_.try_emplace(key(lo, hi), at);
     if (!inserted) return entries_[*slot].result;
     Entry& e = entries_.emplace_back();
-    e.lo = lo;
-    e.hi = hi;
-    int vl = lo == bddtrue ? INT32_MAX : bdd_var2level(bdd_var(lo));
-    int vh = hi == bddfalse ? INT32_MAX : bdd_var2level(bdd_var(hi));
-    int level = std::min(vl, vh);
+    e.lo = ref(lo);
+    e.hi = ref(hi);
+    const int vl = lo == 1 ? INT32_MAX : bdd_var2level(::bdd_var(lo));
+    const int vh = hi == 0 ? INT32_MAX : bdd_var2level(::bdd_var(hi));
+    const int level = std::min(vl, vh);
     e.var = bdd_level2var(level);
-    bdd l0 = vl == level ? bdd_low(lo) : lo, l1 = vl == level ? bdd_high(lo) : lo;
-    bdd h0 = vh == level ? bdd_low(hi) : hi, h1 = vh == level ? bdd_high(hi) : hi;
+    const int l0 = vl == level ? ::bdd_low(lo) : lo, l1 = vl == level ? ::bdd_high(lo) : lo;
+    const int h0 = vh == level ? ::bdd_low(hi) : hi, h1 = vh == level ? ::bdd_high(hi) : hi;
     // a - b is a & !b in one operation. Where hi is positive unate in the
     // variable, h0 <= h1, so l0 - h1 is false (l0 <= h0) and h0 & h1 is h0.
     const bool unate = e.var >= positive_from_;
-    e.lo0 = unate ? bdd(bddfalse) : l0 - h1;
-    e.hi0 = h0;
-    bdd r0 = compute(e.lo0, e.hi0);
-    e.lo1 = l1 - h0;
-    e.hi1 = h1;
-    bdd r1 = compute(e.lo1, e.hi1);
-    e.los = unate ? l0 | (l1 - r1) : (l0 - r0) | (l1 - r1);
-    e.his = unate ? h0 : h0 & h1;
-    bdd rs = compute(e.los, e.his);
-    e.result = bdd_ite(bdd_ithvar(e.var), r1, r0) | rs;
+    e.lo0 = ref(unate ? 0 : ::bdd_apply(l0, h1, bddop_diff));
+    e.hi0 = ref(h0);
+    const int r0 = compute(e.lo0, e.hi0);
+    e.lo1 = ref(::bdd_apply(l1, h0, bddop_diff));
+    e.hi1 = ref(h1);
+    const int r1 = compute(e.lo1, e.hi1);
+    const int d1 = ref(::bdd_apply(l1, r1, bddop_diff));
+    const int d0 = unate ? l0 : ref(::bdd_apply(l0, r0, bddop_diff));
+    e.los = ref(::bdd_apply(d0, d1, bddop_or));
+    ::bdd_delref(d1);
+    if (!unate) ::bdd_delref(d0);
+    e.his = ref(unate ? h0 : ::bdd_apply(h0, h1, bddop_and));
+    const int rs = compute(e.los, e.his);
+    const int split = ref(::bdd_ite(bdd_ithvar(e.var).id(), r1, r0));
+    e.result = ref(::bdd_apply(split, rs, bddop_or));
+    ::bdd_delref(split);
     return e.result;
   }
 
-  void emit(const bdd& lo, const bdd& hi, Cube& prefix, Cover& cover) {
-    if (lo == bddfalse) return;
-    if (hi == bddtrue) {
+  void emit(int lo, int hi, Cube& prefix, Cover& cover) {
+    if (lo == 0) return;
+    if (hi == 1) {
       cover.push_back(prefix);
       return;
     }
