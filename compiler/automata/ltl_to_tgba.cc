@@ -178,10 +178,12 @@ class TruthIsop {
   /// kMaxVars variables. `positive_from` as for Isop::run.
   bool run(const bdd& f, int positive_from, Cover& cover) {
     vars_.clear();
-    // (BuDDy gives false as the support of a constant.)
-    for (bdd s = bdd_support(f); s != bddtrue && s != bddfalse; s = bdd_high(s)) {
+    // (BuDDy gives false as the support of a constant.) Walked on node
+    // numbers: `support` holds the cube.
+    const bdd support = bdd_support(f);
+    for (int s = support.id(); s > 1; s = ::bdd_high(s)) {
       if (vars_.size() == kMaxVars) return false;
-      vars_.push_back(bdd_var(s));  // the support cube lists them by level
+      vars_.push_back(::bdd_var(s));  // the support cube lists them by level
     }
     k_ = static_cast<int>(vars_.size());
     positive_from_ = positive_from;

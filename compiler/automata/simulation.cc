@@ -219,6 +219,30 @@ Tgba quotient_states(const Tgba& a, const std::vector<std::size_t>& cls, std::si
 
 namespace {
 
+/// Removes from each edge e of `edges` the letters of the edges o that
+/// dominate it (`dominates(e, o)`, o another edge), all computed from the
+/// guards before any removal, then drops the edges left without a letter.
+/// Guards that nothing dominates are not touched (no BDD operation).
+template <class Dominates>
+void prune_edges(std::vector<TgbaEdge>& edges, Dominates dominates) {
+  thread_local std::vector<std::pair<std::size_t, bdd>> changes;
+  changes.clear();
+  for (std::size_t i = 0; i < edges.size(); ++i) {
+    const TgbaEdge& e = edges[i];
+    std::size_t j = 0;
+    while (j < edges.size() && (j == i || !dominates(e, edges[j]))) ++j;
+    if (j == edges.size()) continue;
+    bdd g = e.guard;
+    for (; j < edges.size(); ++j)
+      if (j != i && dominates(e, edges[j])) g -= edges[j].guard;
+    changes.emplace_back(i, g);
+  }
+  if (changes.empty()) return;
+  for (auto& [i, g] : changes) edges[i].guard = g;
+  changes.clear();
+  std::erase_if(edges, [](const TgbaEdge& e) { return e.guard == bddfalse; });
+}
+
 /// Whether the quotient below would be `a` itself: every state its own
 /// class (in order), and no edge that another edge of its state could
 /// merge with or prune (at least its marks, to a state simulating its
@@ -247,25 +271,14 @@ Tgba direct_simulation_impl(const Tgba& a, Tgba* movable) {
   // Quotient: each class takes the edges of its first state.
   std::vector<StateId> rep;
   Tgba r = quotient_states(a, cls, num_classes, rep);
-  std::vector<bdd> pruned;  // the pruned guards of one state's edges
   for (std::size_t c = 0; c < num_classes; ++c) {
     r.out[c].reserve(a.out[rep[c]].size());
     for (const TgbaEdge& e : a.out[rep[c]])
       r.add_edge(static_cast<StateId>(c), static_cast<StateId>(cls[e.dst]), e.guard, e.acc);
-    auto& edges = r.out[c];
-    pruned.clear();
-    for (const TgbaEdge& e : edges) {
-      bdd g = e.guard;
-      for (const TgbaEdge& o : edges) {
-        if (&o == &e || (o.acc & e.acc) != e.acc) continue;
-        bool dominated = (o.dst != e.dst && simres.simulates(e.dst, o.dst)) ||
-                         (o.dst == e.dst && o.acc != e.acc);
-        if (dominated) g -= o.guard;
-      }
-      pruned.push_back(g);
-    }
-    for (std::size_t i = 0; i < edges.size(); ++i) edges[i].guard = pruned[i];
-    std::erase_if(edges, [](const TgbaEdge& e) { return e.guard == bddfalse; });
+    prune_edges(r.out[c], [&](const TgbaEdge& e, const TgbaEdge& o) {
+      return (o.acc & e.acc) == e.acc && ((o.dst != e.dst && simres.simulates(e.dst, o.dst)) ||
+                                          (o.dst == e.dst && o.acc != e.acc));
+    });
   }
   return r;
 }
@@ -317,18 +330,10 @@ Tgba reverse_simulation(const Tgba& a, bool state_based) {
   for (StateId s = 0; s < n; ++s)
     for (const TgbaEdge& e : a.out[s])
       r.add_edge(static_cast<StateId>(cls[s]), static_cast<StateId>(cls[e.dst]), e.guard, e.acc);
-  std::vector<bdd> pruned;  // the pruned guards of one state's edges
-  for (auto& edges : r.out) {
-    pruned.clear();
-    for (const TgbaEdge& e : edges) {
-      bdd g = e.guard;
-      for (const TgbaEdge& o : edges)
-        if (&o != &e && o.dst == e.dst && (o.acc & e.acc) == e.acc && o.acc != e.acc) g -= o.guard;
-      pruned.push_back(g);
-    }
-    for (std::size_t i = 0; i < edges.size(); ++i) edges[i].guard = pruned[i];
-    std::erase_if(edges, [](const TgbaEdge& e) { return e.guard == bddfalse; });
-  }
+  for (auto& edges : r.out)
+    prune_edges(edges, [](const TgbaEdge& e, const TgbaEdge& o) {
+      return o.dst == e.dst && (o.acc & e.acc) == e.acc && o.acc != e.acc;
+    });
   return r;
 }
 
