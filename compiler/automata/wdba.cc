@@ -190,7 +190,9 @@ bool beats(const WdbaBound& bound, const Nba& r) {
 template <class T>
 class VectorIds {
  public:
-  explicit VectorIds(std::pmr::memory_resource* mem) : data_(mem), start_(1, 0, mem) {}
+  /// Ids stored in `mem`, for about `expected` vectors before the index grows.
+  VectorIds(std::pmr::memory_resource* mem, std::size_t expected)
+      : ids_(expected), data_(mem), start_(1, 0, mem) {}
 
   /// The id of `v` (a contiguous range of T), and whether it is new (then a
   /// copy is stored).
@@ -217,7 +219,7 @@ class VectorIds {
   }
 
  private:
-  FlatMap<std::uint32_t> ids_{64};
+  FlatMap<std::uint32_t> ids_;
   std::pmr::vector<T> data_;
   std::pmr::vector<std::uint32_t> start_;  // vector i is data_[start_[i], start_[i+1])
 };
@@ -241,7 +243,7 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
   for (StateId q = 0; q < a.num_states(); ++q)
     for (const NbaEdge& e : a.out[q]) amask[q].push_back(space->letters(e.guard));
   // ---- subset construction ----
-  VectorIds<StateId> ids(mem);
+  VectorIds<StateId> ids(mem, 2 * a.num_states() + 8);
   const VectorIds<StateId>& sets = ids;
   std::pmr::vector<std::pmr::vector<std::pair<StateId, LetterSet>>> dout(
       mem);  // sorted by destination
@@ -341,7 +343,7 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
   for (;;) {
     // On the heap, freed at each round (the signatures of one round take
     // states x letters words).
-    VectorIds<long> of_sig(std::pmr::new_delete_resource());
+    VectorIds<long> of_sig(std::pmr::new_delete_resource(), n);
     for (StateId p = 0; p < n; ++p) {
       if (!useful[p]) continue;
       std::fill(sig.begin(), sig.end(), -1);
@@ -356,6 +358,8 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
       ncls[p] = of_sig.get(sig).first;
     }
     const std::size_t nnum = of_sig.size();
+    // Refinement only splits classes: the quotient has at least nnum states.
+    if (nnum > bound.states) return std::optional<Nba>{};
     const bool stable = nnum == num;
     cls.swap(ncls);
     num = nnum;
@@ -486,6 +490,8 @@ std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states, WdbaBound
       ncls[p] = it->second;
     }
     std::size_t nnum = of_sig.size();
+    // Refinement only splits classes: the quotient has at least nnum states.
+    if (nnum > smaller_than.states) return std::nullopt;
     bool stable = nnum == num;
     cls = std::move(ncls);
     num = nnum;
