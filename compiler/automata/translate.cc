@@ -322,13 +322,17 @@ Nba translate_simplified(ltl::Formula f, ltl::Formula g, const TranslateOptions&
                          bool try_wdba, bool reverse, std::size_t* tgba_states = nullptr,
                          bool* not_obligation = nullptr);
 
-/// Whether `f` has a subformula both eventual and universal (like `G F a`):
-/// the two directions of the suspension rewrites only differ on such
-/// formulas.
-bool has_suspendable(ltl::Formula f) {
-  if (f.is_eventual() && f.is_universal()) return true;
+/// Whether `f` has a subformula `F(a & s)` with `s` both eventual and
+/// universal (like `G F b`): the other direction of the suspension rewrites
+/// makes it `F a & s` (the first one merges `F a & s` into it). On the
+/// bench suites, only such conjunctions ever gave a smaller automaton in
+/// the other direction; disjunctions under F (`F(G a | G F b)`) never did.
+bool has_suspendable_conjunct_under_f(ltl::Formula f) {
+  if (f.kind() == ltl::Op::kF && f[0].kind() == ltl::Op::kAnd)
+    for (std::size_t i = 0; i < f[0].size(); ++i)
+      if (f[0][i].is_eventual() && f[0][i].is_universal()) return true;
   for (std::size_t i = 0; i < f.size(); ++i)
-    if (has_suspendable(f[i])) return true;
+    if (has_suspendable_conjunct_under_f(f[i])) return true;
   return false;
 }
 
@@ -343,7 +347,7 @@ Nba translate_impl(ltl::Formula f, const TranslateOptions& opts, bool try_wdba,
   Nba b = translate_simplified(f, g, opts, try_wdba, check_children, &tgba_states,
                                &not_obligation);
   if (opts.reduce && check_children && b.num_states() > 2 && b.num_states() <= 32 &&
-      b.num_states() > tgba_states && (has_suspendable(g) || has_suspendable(f))) {
+      b.num_states() > tgba_states && has_suspendable_conjunct_under_f(g)) {
     // The other direction of the suspension rewrites sometimes wins (on
     // the bench suites, not on automata above 32 states since reverse
     // simulation, where it costs most, nor on automata no bigger than
