@@ -94,13 +94,18 @@ Nba reduce_ba(const Nba& b, bool reverse = false, bool reduced = false) {
       // the edges of each state inside its SCC agree on their marks (the
       // others are taken finitely often, their marks do not matter); else
       // accepting and non-accepting states are kept apart.
-      Tgba r = scc_filter(reverse_simulation(t));
-      if (r.num_states() < t.num_states() && marks_agree_in_sccs(r)) {
-        restore_state_based(r);
-        remerge(r);
-        t = std::move(r);
-      } else {
-        t = reverse_simulation(t, true);
+      // When no two states are equivalent, none are with the state-based
+      // labels either (they only restrict the relation).
+      Tgba merged = reverse_simulation(t);
+      if (merged.num_states() < t.num_states()) {
+        Tgba r = scc_filter(std::move(merged));
+        if (r.num_states() < t.num_states() && marks_agree_in_sccs(r)) {
+          restore_state_based(r);
+          remerge(r);
+          t = std::move(r);
+        } else {
+          t = reverse_simulation(t, true);
+        }
       }
     }
     if (t.num_states() == before) break;
