@@ -30,17 +30,12 @@ std::optional<LetterSpace> LetterSpace::of(const std::vector<bdd>& guards,
 }
 
 bool LetterSpace::collect_vars() {
-  // The visited nodes, in memo_nodes_ (few nodes: a sorted vector beats a
-  // hash set), cleared at the end.
-  std::pmr::vector<int>& seen = memo_nodes_;
+  // Depth first from the roots; memo_ marks the visited nodes.
   std::pmr::vector<int>& stack = stack_;
   while (!stack.empty()) {
     const int r = stack.back();
     stack.pop_back();
-    if (r <= 1) continue;
-    auto pos = std::lower_bound(seen.begin(), seen.end(), r);
-    if (pos != seen.end() && *pos == r) continue;
-    seen.insert(pos, r);
+    if (r <= 1 || !memo_.try_emplace(static_cast<std::uint32_t>(r), kVisited).second) continue;
     const int v = ::bdd_var(r);
     if (std::find(vars_.begin(), vars_.end(), v) == vars_.end()) {
       if (vars_.size() == kMaxVars) return false;
@@ -49,7 +44,6 @@ bool LetterSpace::collect_vars() {
     stack.push_back(::bdd_low(r));
     stack.push_back(::bdd_high(r));
   }
-  seen.clear();
   const auto nv = static_cast<unsigned>(vars_.size());
   num_letters_ = 1u << nv;
   words_ = (num_letters_ + 63) / 64;
@@ -58,43 +52,29 @@ bool LetterSpace::collect_vars() {
   return true;
 }
 
-const LetterSet* LetterSpace::memoized(int node) const {
-  auto it = std::lower_bound(memo_nodes_.begin(), memo_nodes_.end(), node);
-  if (it == memo_nodes_.end() || *it != node) return nullptr;
-  return &memo_letters_[static_cast<std::size_t>(it - memo_nodes_.begin())];
+LetterSet LetterSpace::letters(const bdd& guard) {
+  const int r = guard.id();
+  if (r <= 1) return r == 0 ? LetterSet{} : all_;
+  return letters_of(r);
 }
 
-LetterSet LetterSpace::letters(const bdd& guard) {
-  // Iterative post-order over the nodes not yet memoized.
-  const int root = guard.id();
-  auto known = [&](int r) { return r <= 1 || memoized(r) != nullptr; };
-  auto value = [&](int r) { return r == 0 ? LetterSet{} : r == 1 ? all_ : *memoized(r); };
-  std::pmr::vector<int>& stack = stack_;
-  stack.assign(1, root);
-  while (!stack.empty()) {
-    const int r = stack.back();
-    if (known(r)) {
-      stack.pop_back();
-      continue;
-    }
-    const int lo = ::bdd_low(r), hi = ::bdd_high(r);
-    if (!known(lo) || !known(hi)) {
-      if (!known(lo)) stack.push_back(lo);
-      if (!known(hi)) stack.push_back(hi);
-      continue;
-    }
-    const auto i = static_cast<std::size_t>(std::find(vars_.begin(), vars_.end(), ::bdd_var(r)) -
-                                            vars_.begin());
-    const LetterSet l = value(lo), h = value(hi);
-    LetterSet m{};
-    for (unsigned w = 0; w < words_; ++w)
-      m[w] = (l[w] & ~kWithVar[i][w]) | (h[w] & kWithVar[i][w]);
-    auto pos = std::lower_bound(memo_nodes_.begin(), memo_nodes_.end(), r);
-    memo_letters_.insert(memo_letters_.begin() + (pos - memo_nodes_.begin()), m);
-    memo_nodes_.insert(pos, r);
-    stack.pop_back();
-  }
-  return value(root);
+LetterSet LetterSpace::letters_of(int r) {
+  // Recursive: a path of a BDD over kMaxVars variables has at most that
+  // many nodes.
+  if (r <= 1) return r == 0 ? LetterSet{} : all_;
+  const auto key = static_cast<std::uint32_t>(r);
+  if (const std::uint32_t* at = memo_.find(key); at && *at != kVisited) return memo_letters_[*at];
+  const auto i = static_cast<std::size_t>(std::find(vars_.begin(), vars_.end(), ::bdd_var(r)) -
+                                          vars_.begin());
+  const LetterSet l = letters_of(::bdd_low(r)), h = letters_of(::bdd_high(r));
+  LetterSet m{};
+  for (unsigned w = 0; w < words_; ++w) m[w] = (l[w] & ~kWithVar[i][w]) | (h[w] & kWithVar[i][w]);
+  // (The recursion may have grown the index: insert now.)
+  const auto index = static_cast<std::uint32_t>(memo_letters_.size());
+  memo_letters_.push_back(m);
+  auto [slot, fresh] = memo_.try_emplace(key, index);
+  if (!fresh) *slot = index;
+  return m;
 }
 
 bdd LetterSpace::build(unsigned lo, unsigned count, const LetterSet& s) const {

@@ -12,6 +12,8 @@
 #include <optional>
 #include <vector>
 
+#include "compiler/common/flat_map.h"
+
 namespace vrpc::automata {
 
 /// A set of letters over at most LetterSpace::kMaxVars variables: bit l is
@@ -69,7 +71,7 @@ class LetterSpace {
 
  private:
   explicit LetterSpace(std::pmr::memory_resource* mem)
-      : vars_(mem), memo_nodes_(mem), memo_letters_(mem), stack_(mem) {}
+      : vars_(mem), memo_letters_(mem), stack_(mem) {}
   /// Collects the variables of the nodes reachable from stack_ (emptied);
   /// false when there are more than kMaxVars.
   bool collect_vars();
@@ -78,12 +80,13 @@ class LetterSpace {
   std::pmr::vector<int> vars_;
   unsigned num_letters_ = 1, words_ = 1;
   LetterSet all_{};
-  /// The letters of a memoized BDD node, or null.
-  const LetterSet* memoized(int node) const;
+  /// letters() of a node other than a constant.
+  LetterSet letters_of(int node);
 
-  // BDD node -> letters, as a sorted vector (guards have few nodes: no
-  // allocation per node, unlike a hash map).
-  std::pmr::vector<int> memo_nodes_;
+  // The letters of the BDD nodes met so far (an open-addressing index: no
+  // allocation per node, one probe per lookup).
+  static constexpr std::uint32_t kVisited = UINT32_MAX - 1;  ///< in memo_, letters not known yet
+  FlatMap<std::uint32_t> memo_{32};  ///< BDD node -> index in memo_letters_ (or kVisited)
   std::pmr::vector<LetterSet> memo_letters_;
   std::pmr::vector<int> stack_;  ///< work stack, kept between calls
 };
