@@ -300,7 +300,7 @@ ltl::Formula drop_trivial_children(ltl::Formula g, const TranslateOptions& opts)
   if ((g.kind() != ltl::Op::kAnd && g.kind() != ltl::Op::kOr) || g.size() > 8) return g;
   bool changed = false;
   std::vector<ltl::Formula> kids;
-  for (ltl::Formula k : g.children()) {
+  for (ltl::Formula k : g.kids()) {
     if (!k.is_boolean() && k.is_syntactic_obligation() && !k.is_syntactic_safety() &&
         !k.is_syntactic_guarantee() && k.length() <= 40) {
       Nba a = translate_impl(k, opts, true, false);

@@ -192,7 +192,7 @@ class VectorIds {
  public:
   /// Ids stored in `mem`, for about `expected` vectors before the index grows.
   VectorIds(std::pmr::memory_resource* mem, std::size_t expected)
-      : ids_(expected), data_(mem), start_(1, 0, mem) {}
+      : expected_(expected), ids_(expected), data_(mem), start_(1, 0, mem) {}
 
   /// The id of `v` (a contiguous range of T), and whether it is new (then a
   /// copy is stored).
@@ -213,12 +213,19 @@ class VectorIds {
     }
   }
   std::size_t size() const { return start_.size() - 1; }
+  /// Forgets every vector (keeps the memory).
+  void clear() {
+    ids_.clear(expected_);
+    data_.clear();
+    start_.resize(1);
+  }
   /// The stored vector of an id (valid until the next get()).
   std::span<const T> operator[](std::size_t id) const {
     return {data_.data() + start_[id], data_.data() + start_[id + 1]};
   }
 
  private:
+  std::size_t expected_;
   FlatMap<std::uint32_t> ids_;
   std::pmr::vector<T> data_;
   std::pmr::vector<std::uint32_t> start_;  // vector i is data_[start_[i], start_[i+1])
@@ -339,11 +346,12 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
   }
   const unsigned letters = space->num_letters();
   std::vector<std::size_t> ncls(n, 0);
-  std::vector<long> sig(letters + 1);
+  std::vector<std::int32_t> sig(letters + 1);
+  // On the heap (the signatures of one round take states x letters words),
+  // reused from round to round.
+  VectorIds<std::int32_t> of_sig(std::pmr::new_delete_resource(), n);
   for (;;) {
-    // On the heap, freed at each round (the signatures of one round take
-    // states x letters words).
-    VectorIds<long> of_sig(std::pmr::new_delete_resource(), n);
+    of_sig.clear();
     for (StateId p = 0; p < n; ++p) {
       if (!useful[p]) continue;
       std::fill(sig.begin(), sig.end(), -1);
@@ -353,7 +361,7 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
         for (unsigned w = 0; w < words; ++w)
           for (std::uint64_t bits = m[w]; bits != 0; bits &= bits - 1)
             sig[64 * w + static_cast<unsigned>(__builtin_ctzll(bits))] =
-                static_cast<long>(cls[dst]);
+                static_cast<std::int32_t>(cls[dst]);
       }
       ncls[p] = of_sig.get(sig).first;
     }

@@ -82,6 +82,9 @@ class Formula {
   /// The i-th child.
   inline Formula operator[](std::size_t i) const;
   std::vector<Formula> children() const;
+  class Kids;
+  /// The children as a range, without copying them (for range-for).
+  inline Kids kids() const;
   /// Stable creation id: orders formulas deterministically across a run.
   inline std::uint32_t id() const;
   bool is_tt() const { return kind() == Op::kTrue; }
@@ -158,6 +161,31 @@ struct Node {
   bool safety = false, guarantee = false, obligation = false;
 };
 
+/// The range of Formula::kids().
+class Formula::Kids {
+ public:
+  class iterator {
+   public:
+    explicit iterator(const Node* const* p) : p_(p) {}
+    Formula operator*() const { return Formula(*p_); }
+    iterator& operator++() {
+      ++p_;
+      return *this;
+    }
+    bool operator!=(const iterator& o) const { return p_ != o.p_; }
+
+   private:
+    const Node* const* p_;
+  };
+  explicit Kids(const std::vector<const Node*>& kids) : kids_(kids) {}
+  iterator begin() const { return iterator(kids_.data()); }
+  iterator end() const { return iterator(kids_.data() + kids_.size()); }
+
+ private:
+  const std::vector<const Node*>& kids_;
+};
+
+Formula::Kids Formula::kids() const { return Kids(node_->kids); }
 Op Formula::kind() const { return node_->op; }
 std::size_t Formula::size() const { return node_->kids.size(); }
 Formula Formula::operator[](std::size_t i) const { return Formula(node_->kids.at(i)); }

@@ -230,7 +230,7 @@ F s_F(F x) {
       // F(a | e) = F a | e for eventual e; suspendable children stay inside
       // (F(G a | G F b) needs fewer states than F G a | G F b).
       std::vector<F> keep, out;
-      for (F k : x.children()) (k.is_eventual() && !suspendable(k) ? out : keep).push_back(k);
+      for (F k : x.kids()) (k.is_eventual() && !suspendable(k) ? out : keep).push_back(k);
       if (out.empty()) break;
       out.push_back(s_F(F::Or(keep)));
       return s_or(std::move(out));
@@ -239,7 +239,7 @@ F s_F(F x) {
       if (t_merge_under_f) break;
       // F(a & s) = F a & s for suspendable s.
       std::vector<F> keep, out;
-      for (F k : x.children()) (suspendable(k) ? out : keep).push_back(k);
+      for (F k : x.kids()) (suspendable(k) ? out : keep).push_back(k);
       if (out.empty()) break;
       out.push_back(s_F(F::And(keep)));
       return s_and(std::move(out));
@@ -264,7 +264,7 @@ F s_G(F x) {
       // position, since e at j implies e at every earlier position).
       if (x[0].kind() == Op::kAnd) {
         std::vector<F> keep, out;
-        for (F k : x[0].children()) (k.is_eventual() ? out : keep).push_back(k);
+        for (F k : x[0].kids()) (k.is_eventual() ? out : keep).push_back(k);
         if (out.empty()) break;
         for (F& e : out) e = s_G(e);
         out.push_back(s_G(s_F(F::And(keep))));
@@ -274,7 +274,7 @@ F s_G(F x) {
       if (x[0].kind() == Op::kOr) {
         std::vector<F> kids;
         bool any = false;
-        for (F k : x[0].children()) {
+        for (F k : x[0].kids()) {
           any = any || k.kind() == Op::kX;
           kids.push_back(k.kind() == Op::kX ? k[0] : k);
         }
@@ -285,7 +285,7 @@ F s_G(F x) {
       // G(a & u) = G a & u for universal u; G(a & e) = G a & G e for
       // eventual e (kept apart: G e is suspendable).
       std::vector<F> keep, out;
-      for (F k : x.children()) {
+      for (F k : x.kids()) {
         if (k.is_universal())
           out.push_back(k);
         else if (k.is_eventual())
@@ -299,7 +299,7 @@ F s_G(F x) {
     }
     case Op::kOr: {
       std::vector<F> keep, out;
-      for (F k : x.children()) (suspendable(k) ? out : keep).push_back(k);
+      for (F k : x.kids()) (suspendable(k) ? out : keep).push_back(k);
       if (out.empty()) break;
       out.push_back(s_G(F::Or(keep)));
       return s_or(std::move(out));
@@ -317,7 +317,7 @@ F without_G(F b, F a) {
   if (b.kind() != Op::kOr) return F();
   std::vector<F> rest;
   bool found = false;
-  for (F k : b.children()) {
+  for (F k : b.kids()) {
     if (!found && k.kind() == Op::kG && k[0] == a)
       found = true;
     else
@@ -422,7 +422,7 @@ F pair_up(Op op, F built) {
       // for universal u.
       const bool is_or = op == Op::kOr;
       std::vector<F> plain, ev;
-      for (F c : k[1].children())
+      for (F c : k[1].kids())
         ((is_or ? c.is_eventual() : c.is_universal()) ? ev : plain).push_back(c);
       if (!plain.empty() && !ev.empty()) {
         F a = is_or ? k[0] : negate_nnf(k[0]), na = is_or ? negate_nnf(k[0]) : k[0];
@@ -448,7 +448,7 @@ F pair_up(Op op, F built) {
       // first a-position already has e, since e at j holds before j).
       std::vector<F> boolean;
       bool ok = true;
-      for (F c : k[0].children()) {
+      for (F c : k[0].kids()) {
         if (c.is_boolean())
           boolean.push_back(c);
         else
@@ -488,13 +488,13 @@ F contextual_and(F built) {
     if (kids[i].kind() != Op::kOr) continue;
     std::vector<F> disjuncts;
     bool touched = false;
-    for (F d : kids[i].children()) {
+    for (F d : kids[i].kids()) {
       if (d.kind() != Op::kAnd) {
         disjuncts.push_back(d);
         continue;
       }
       std::vector<F> keep;
-      for (F x : d.children()) {
+      for (F x : d.kids()) {
         bool implied = false;
         for (std::size_t j = 0; j < kids.size() && !implied; ++j)
           implied = j != i && imp(kids[j], x);
@@ -523,7 +523,7 @@ F s_and_raw(std::vector<F> kids) {
   F built = F::And(std::move(kids));
   if (built.kind() != Op::kAnd) return built;
   std::vector<F> rest, gs, xs, fgs;
-  for (F k : built.children()) {
+  for (F k : built.kids()) {
     if (k.kind() == Op::kF && k[0].kind() == Op::kG)
       fgs.push_back(k[0][0]);
     else if (k.kind() == Op::kG && !k[0].is_eventual())
@@ -591,7 +591,7 @@ F s_or(std::vector<F> kids) {
   F built = F::Or(std::move(kids));
   if (built.kind() != Op::kOr) return built;
   std::vector<F> rest, fs, xs, gfs;
-  for (F k : built.children()) {
+  for (F k : built.kids()) {
     if (k.kind() == Op::kG && k[0].kind() == Op::kF)
       gfs.push_back(k[0][0]);
     else if (k.kind() == Op::kF)
@@ -654,10 +654,10 @@ F s_or(std::vector<F> kids) {
       F x = k;
       if (k.kind() == Op::kAnd) {
         std::size_t nf = 0;
-        for (F c : k.children()) nf += c.kind() == Op::kF;
+        for (F c : k.kids()) nf += c.kind() == Op::kF;
         if (nf == 1) {
           std::vector<F> inside;
-          for (F c : k.children()) inside.push_back(c.kind() == Op::kF ? c[0] : c);
+          for (F c : k.kids()) inside.push_back(c.kind() == Op::kF ? c[0] : c);
           x = F::And(inside);
           real = true;
         }
@@ -715,7 +715,7 @@ F simp_rec(F f) {
     case Op::kAnd:
     case Op::kOr: {
       std::vector<F> kids;
-      for (F k : f.children()) kids.push_back(simp_rec(k));
+      for (F k : f.kids()) kids.push_back(simp_rec(k));
       r = f.kind() == Op::kAnd ? s_and(std::move(kids)) : s_or(std::move(kids));
       break;
     }
