@@ -272,12 +272,14 @@ bool try_minimize_obligation(ltl::Formula f, ltl::Formula g, Nba& b, const Trans
   // be smaller than b.
   auto w = minimize_wdba(b, 4 * b.num_states() + 16, {b.num_states(), b.num_edges()});
   if (!w) return false;
+  const bool syntactic = f.is_syntactic_obligation() || g.is_syntactic_obligation();
+  // The cheap refutation first: it needs no reduced WDBA.
+  if (!syntactic && refutes_inclusion(*w, b)) return true;
   Nba wr = reduce_ba(*w);
   if (wr.num_states() > b.num_states() ||
       (wr.num_states() == b.num_states() && wr.num_edges() >= b.num_edges()))
     return false;
-  if (!f.is_syntactic_obligation() && !g.is_syntactic_obligation()) {
-    if (refutes_inclusion(*w, b)) return true;
+  if (!syntactic) {
     Nba neg = translate_impl(ltl::Formula::Not(f), opts, false, false);
     if (!intersection_empty(*w, neg) || !intersection_empty(b, complement_weak_dba(*w)))
       return true;
