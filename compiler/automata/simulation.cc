@@ -53,22 +53,41 @@ std::optional<Simulation> explicit_simulation(const std::vector<std::vector<Tgba
     first[s + 1] = first[s] + static_cast<std::uint32_t>(succ[s].size());
   std::pmr::vector<LetterSet> mask(mem);
   mask.reserve(first[n]);
+  // The edges end to end: destination and marks (within the k sets).
+  struct Edge {
+    std::uint32_t dst;
+    Marks acc;
+  };
+  std::pmr::vector<Edge> edge(mem);
+  edge.reserve(first[n]);
   for (std::size_t s = 0; s < n; ++s)
-    for (const TgbaEdge& e : succ[s]) mask.push_back(space->letters(e.guard));
+    for (const TgbaEdge& e : succ[s]) {
+      mask.push_back(space->letters(e.guard));
+      edge.push_back({e.dst, e.acc & kmask});
+    }
   // rel[s * n + t]: t simulates s.
   std::pmr::vector<char> rel(n * n, 1, mem);
+  // Every edge of s is covered, letter for letter, by edges of t with at
+  // least its marks to states simulating its destination. On one word of
+  // letters (up to 6 variables, most automata) without the word loop.
   auto simulates = [&](std::size_t s, std::size_t t) {
     if (!label.empty() && (label[s] & ~label[t]) != 0) return false;
-    for (std::size_t i = 0; i < succ[s].size(); ++i) {
-      const TgbaEdge& e = succ[s][i];
-      const Marks acc = e.acc & kmask;
-      LetterSet cover{};
-      for (std::size_t j = 0; j < succ[t].size(); ++j) {
-        const TgbaEdge& o = succ[t][j];
-        if ((acc & ~o.acc) != 0 || !rel[e.dst * n + o.dst]) continue;
-        for (unsigned w = 0; w < words; ++w) cover[w] |= mask[first[t] + j][w];
+    for (std::uint32_t i = first[s]; i < first[s + 1]; ++i) {
+      const Marks acc = edge[i].acc;
+      const char* row = rel.data() + std::size_t{edge[i].dst} * n;
+      if (words == 1) {
+        std::uint64_t cover = 0;
+        for (std::uint32_t j = first[t]; j < first[t + 1]; ++j)
+          if ((acc & ~edge[j].acc) == 0 && row[edge[j].dst]) cover |= mask[j][0];
+        if ((mask[i][0] & ~cover) != 0) return false;
+        continue;
       }
-      if (!space->subset(mask[first[s] + i], cover)) return false;
+      LetterSet cover{};
+      for (std::uint32_t j = first[t]; j < first[t + 1]; ++j) {
+        if ((acc & ~edge[j].acc) != 0 || !row[edge[j].dst]) continue;
+        for (unsigned w = 0; w < words; ++w) cover[w] |= mask[j][w];
+      }
+      if (!space->subset(mask[i], cover)) return false;
     }
     return true;
   };
@@ -82,7 +101,7 @@ std::optional<Simulation> explicit_simulation(const std::vector<std::vector<Tgba
     bool changed = false;
     for (std::size_t s = 0; s < n; ++s) {
       bool need = first_pass;
-      for (std::size_t i = 0; i < succ[s].size() && !need; ++i) need = dirty[succ[s][i].dst];
+      for (std::uint32_t i = first[s]; i < first[s + 1] && !need; ++i) need = dirty[edge[i].dst];
       if (!need) continue;
       for (std::size_t t = 0; t < n; ++t)
         if (t != s && rel[s * n + t] && !simulates(s, t)) {
