@@ -82,6 +82,7 @@ Nba degen_core(const Tgba& a, const SccInfo& info, const std::vector<Marks>& imp
   };
   Nba r;
   r.aps = a.aps;
+  r.out.reserve(a.num_states());  // at least one copy of each state
   const unsigned k = a.num_sets;
   if (k == 0) {
     for (StateId s = 0; s < a.num_states(); ++s) r.add_state(true);

@@ -388,7 +388,8 @@ class Translator {
       for (std::size_t ci = 0; ci < cubes.size(); ++ci) {
         const std::span<const std::pair<int, bool>> c = cubes[ci];
         bdd guard = bddtrue;
-        std::vector<Formula> next;
+        std::vector<Formula>& next = cube_next_;  // reused from cube to cube
+        next.clear();
         Marks promised = 0;
         for (auto [v, pos] : c) {
           if (v < base_) {
@@ -402,7 +403,7 @@ class Translator {
           else
             next.push_back(sc.f);
         }
-        Formula dst = Formula::And(std::move(next));
+        Formula dst = Formula::And(std::span<const Formula>(next));
         if (dst.is_ff()) continue;
         StateId d = state_of(t, dst, todo);
         raws.push_back({s, d, guard, promised});
@@ -542,6 +543,7 @@ class Translator {
   bool simplify_states_;
   TruthIsop truth_isop_;
   Cover cubes_;  // the cubes of the state being expanded
+  std::vector<Formula> cube_next_;  // the next-state obligations of one cube
   std::vector<Formula>* deferred_;
   Formula root_;
   std::vector<Formula> aps_;

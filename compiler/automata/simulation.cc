@@ -346,6 +346,11 @@ Tgba reverse_simulation(const Tgba& a, bool state_based) {
   // quotient is dominated, step by step, by a run of `a`).
   std::vector<StateId> rep;
   Tgba r = quotient_states(a, cls, num_classes, rep);
+  {
+    std::vector<std::size_t> edges(num_classes, 0);  // at most, per class
+    for (StateId s = 0; s < n; ++s) edges[cls[s]] += a.out[s].size();
+    for (std::size_t c = 0; c < num_classes; ++c) r.out[c].reserve(edges[c]);
+  }
   for (StateId s = 0; s < n; ++s)
     for (const TgbaEdge& e : a.out[s])
       r.add_edge(static_cast<StateId>(cls[s]), static_cast<StateId>(cls[e.dst]), e.guard, e.acc);

@@ -44,6 +44,8 @@ Nba nba_of_state_based_tgba(const Tgba& a) {
   n.aps = a.aps;
   n.initial = a.initial;
   n.names = a.names;
+  n.out.reserve(a.num_states());
+  n.accepting.reserve(a.num_states());
   for (StateId s = 0; s < a.num_states(); ++s) {
     bool acc = a.num_sets == 0;
     for (const TgbaEdge& e : a.out[s]) acc = acc || (e.acc & 1);

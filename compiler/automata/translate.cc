@@ -70,8 +70,10 @@ void remerge(Tgba& t) {
   r.initial = t.initial;
   r.names = std::move(t.names);
   r.out.resize(t.num_states());
-  for (StateId s = 0; s < t.num_states(); ++s)
+  for (StateId s = 0; s < t.num_states(); ++s) {
+    r.out[s].reserve(t.out[s].size());
     for (const TgbaEdge& e : t.out[s]) r.add_edge(s, e.dst, e.guard, e.acc);
+  }
   t = std::move(r);
 }
 

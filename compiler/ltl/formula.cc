@@ -369,6 +369,12 @@ Formula Formula::make(Op op, std::vector<Formula> c) {
     case Op::kAnd:
     case Op::kOr: break;
   }
+  return nary(op, c);
+}
+
+Formula Formula::And(std::span<const Formula> fs) { return nary(Op::kAnd, fs); }
+
+Formula Formula::nary(Op op, std::span<const Formula> c) {
   const Op absorbing = op == Op::kAnd ? Op::kFalse : Op::kTrue;
   const Op neutral = op == Op::kAnd ? Op::kTrue : Op::kFalse;
   // A buffer kept between calls (make does not reenter itself).

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -73,6 +74,8 @@ class Formula {
   static Formula M(Formula a, Formula b);
   /// Builds by operator: unary ops take one child, binary two, And/Or any.
   static Formula make(Op op, std::vector<Formula> children);
+  /// And over a range of formulas (no vector to give away).
+  static Formula And(std::span<const Formula> fs);
 
   // ---- inspection ----
   explicit operator bool() const { return node_ != nullptr; }
@@ -129,6 +132,8 @@ class Formula {
 
  private:
   explicit Formula(const Node* n) : node_(n) {}
+  /// And / Or of `c` (flattened, sorted, deduplicated, constants folded).
+  static Formula nary(Op op, std::span<const Formula> c);
   friend struct Factory;
   const Node* node_ = nullptr;
 };
