@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <vector>
+
+#include "compiler/common/flat_map.h"
 
 namespace vrpc::ltl {
 
@@ -101,7 +104,42 @@ void print_child(std::string& out, Formula f, Syntax s, int ctx) {
   }
 }
 
-void print(std::string& out, Formula f, Syntax s, int ctx) {
+/// The printed text of formulas of at least kCachedLength nodes in Spot
+/// syntax (state names repeat the same conjuncts from state to state; the
+/// text of a formula does not depend on its context, parentheses aside,
+/// which print_child adds), dropped when its texts exceed kCacheBytes.
+struct PrintCache {
+  static constexpr std::size_t kCachedLength = 4, kCacheBytes = std::size_t{1} << 20;
+  FlatMap<std::uint32_t> index{256};  // formula id -> texts index
+  std::vector<std::string> texts;
+  std::size_t bytes = 0;
+};
+
+void print_node(std::string& out, Formula f, Syntax s);
+
+void print(std::string& out, Formula f, Syntax s, int /*ctx*/) {
+  if (s != Syntax::kSpot || f.length() < PrintCache::kCachedLength) {
+    print_node(out, f, s);
+    return;
+  }
+  thread_local PrintCache cache;
+  if (const std::uint32_t* i = cache.index.find(f.id())) {
+    out += cache.texts[*i];
+    return;
+  }
+  const std::size_t at = out.size();
+  print_node(out, f, s);
+  if (cache.bytes > PrintCache::kCacheBytes) {
+    cache.index.clear(256);
+    cache.texts.clear();
+    cache.bytes = 0;
+  }
+  cache.index.try_emplace(f.id(), static_cast<std::uint32_t>(cache.texts.size()));
+  cache.texts.emplace_back(out, at);
+  cache.bytes += out.size() - at;
+}
+
+void print_node(std::string& out, Formula f, Syntax s) {
   Op op = f.kind();
   switch (op) {
     case Op::kTrue: out += s == Syntax::kSpot ? "1" : symbol(op, s); return;

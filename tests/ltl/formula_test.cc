@@ -2,7 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+#include <string>
+#include <thread>
+#include <vector>
+
 #include "compiler/ltl/print.h"
+#include "compiler/ltl/random_formula.h"
 
 namespace vrpc::ltl {
 namespace {
@@ -118,6 +124,33 @@ TEST(Print, BareNames) {
   EXPECT_FALSE(is_bare_ap_name("xor"));
   EXPECT_FALSE(is_bare_ap_name("a b"));
   EXPECT_FALSE(is_bare_ap_name("1a"));
+}
+
+TEST(Formula, PrintingDoesNotDependOnWhatWasPrintedBefore) {
+  // The printer caches the text of subformulas (per thread): printing in
+  // opposite orders, and each formula in a fresh thread, gives the same text.
+  RandomFormulaOptions o;
+  o.aps = {F::ap("pc1"), F::ap("pc2"), F::ap("Fpc3"), F::ap("G")};  // quoted names too
+  o.min_size = 4;
+  o.max_size = 16;
+  std::mt19937_64 rng(20261218);
+  std::vector<F> fs;
+  for (int i = 0; i < 300; ++i) {
+    F f = random_formula(rng, o);
+    fs.push_back(f);
+    if (i % 3 == 0) fs.push_back(F::And(f, fs[fs.size() / 2]));
+    if (i % 5 == 0) fs.push_back(F::X(F::Not(F::U(f, fs.front()))));
+  }
+  std::vector<std::string> forward, backward(fs.size()), fresh(fs.size());
+  for (F f : fs) forward.push_back(to_string(f));
+  std::thread([&] {
+    for (std::size_t i = fs.size(); i-- > 0;) backward[i] = to_string(fs[i]);
+  }).join();
+  for (std::size_t i = 0; i < fs.size(); i += 7) std::thread([&, i] { fresh[i] = to_string(fs[i]); }).join();
+  for (std::size_t i = 0; i < fs.size(); ++i) {
+    EXPECT_EQ(forward[i], backward[i]) << i;
+    if (i % 7 == 0) EXPECT_EQ(forward[i], fresh[i]) << i;
+  }
 }
 
 }  // namespace
