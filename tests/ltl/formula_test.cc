@@ -146,7 +146,8 @@ TEST(Formula, PrintingDoesNotDependOnWhatWasPrintedBefore) {
   std::thread([&] {
     for (std::size_t i = fs.size(); i-- > 0;) backward[i] = to_string(fs[i]);
   }).join();
-  for (std::size_t i = 0; i < fs.size(); i += 7) std::thread([&, i] { fresh[i] = to_string(fs[i]); }).join();
+  for (std::size_t i = 0; i < fs.size(); i += 7)
+    std::thread([&, i] { fresh[i] = to_string(fs[i]); }).join();
   for (std::size_t i = 0; i < fs.size(); ++i) {
     EXPECT_EQ(forward[i], backward[i]) << i;
     if (i % 7 == 0) EXPECT_EQ(forward[i], fresh[i]) << i;
