@@ -26,7 +26,7 @@ class LetterSpace {
   static constexpr unsigned kMaxVars = 8;
 
   /// The space of the variables the guards depend on, or nullopt when they
-  /// depend on more than kMaxVars. The space's memo lives in `mem` (which
+  /// depend on more than kMaxVars. The space's vectors live in `mem` (which
   /// must outlive it).
   static std::optional<LetterSpace> of(
       const std::vector<bdd>& guards,
