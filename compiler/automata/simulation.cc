@@ -132,7 +132,7 @@ std::optional<Simulation> explicit_simulation(const std::vector<std::vector<Tgba
 
 Simulation compute_simulation(const std::vector<std::vector<TgbaEdge>>& succ, unsigned k,
                               const std::vector<unsigned>& label, unsigned num_labels) {
-  if (auto r = explicit_simulation(succ, k, label)) return *r;
+  if (auto r = explicit_simulation(succ, k, label)) return std::move(*r);
   const std::size_t n = succ.size();
   const int base = bdd_num_ap_vars();
   auto need_vars = [&](std::size_t count) {

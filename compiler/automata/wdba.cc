@@ -395,7 +395,7 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
 
 std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states, WdbaBound smaller_than) {
   ensure_bdd_init();
-  if (auto r = minimize_wdba_explicit(a, max_states, smaller_than)) return *r;
+  if (auto r = minimize_wdba_explicit(a, max_states, smaller_than)) return std::move(*r);
   // ---- subset construction ----
   std::map<std::vector<StateId>, StateId> id;
   std::vector<std::vector<StateId>> sets;
