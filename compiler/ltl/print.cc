@@ -90,17 +90,18 @@ std::string latex_ap(const std::string& name) {
   return out + "}";
 }
 
-void print(std::string& out, Formula f, Syntax s, int ctx);
+/// Appends the text of `f` (its parentheses, if any, are the caller's).
+void print(std::string& out, Formula f, Syntax s);
 
 /// `ctx` is the binding level the context requires; 0 means top level. As
 /// Spot does, a binary operand of a binary operator is always parenthesized.
 void print_child(std::string& out, Formula f, Syntax s, int ctx) {
   if (level(f.kind()) < ctx || (ctx > 0 && ctx <= 6 && level(f.kind()) <= 5)) {
     out += s == Syntax::kLatex ? "\\left(" : "(";
-    print(out, f, s, 0);
+    print(out, f, s);
     out += s == Syntax::kLatex ? "\\right)" : ")";
   } else {
-    print(out, f, s, ctx);
+    print(out, f, s);
   }
 }
 
@@ -117,7 +118,7 @@ struct PrintCache {
 
 void print_node(std::string& out, Formula f, Syntax s);
 
-void print(std::string& out, Formula f, Syntax s, int /*ctx*/) {
+void print(std::string& out, Formula f, Syntax s) {
   if (s != Syntax::kSpot || f.length() < PrintCache::kCachedLength) {
     print_node(out, f, s);
     return;
@@ -255,7 +256,7 @@ std::string ap_to_string(const Proposition& p, Syntax syntax) {
 std::string to_string(Formula f, Syntax syntax) {
   if (!f) return "<null>";
   std::string out;
-  print(out, f, syntax, 0);
+  print(out, f, syntax);
   return out;
 }
 
