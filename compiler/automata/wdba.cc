@@ -18,16 +18,30 @@ namespace vrpc::automata {
 
 namespace {
 
-using Adj = std::pmr::vector<std::pmr::vector<std::uint32_t>>;
+/// A graph in compressed rows: the successors of node i are
+/// dst[first[i]] .. dst[first[i + 1] - 1]. Built row after row: push the
+/// successors of a node, then end_row().
+struct Csr {
+  explicit Csr(std::pmr::memory_resource* mem) : first(1, 0, mem), dst(mem) {}
+  std::pmr::vector<std::uint32_t> first, dst;
 
-/// Tarjan SCCs over every node of `adj` (iterative); returns the component
-/// of each node. Temporaries and result in `mem`.
-std::pmr::vector<int> scc_all(const Adj& adj, int& count, std::pmr::memory_resource* mem) {
-  const std::size_t n = adj.size();
+  std::size_t size() const { return first.size() - 1; }
+  std::span<const std::uint32_t> row(std::size_t i) const {
+    return {dst.data() + first[i], dst.data() + first[i + 1]};
+  }
+  void end_row() { first.push_back(static_cast<std::uint32_t>(dst.size())); }
+};
+
+/// Tarjan SCCs over every node of `g` (iterative); returns the component
+/// of each node, components numbered in reverse topological order.
+/// Temporaries and result in `mem`.
+std::pmr::vector<int> scc_all(const Csr& g, int& count, std::pmr::memory_resource* mem) {
+  const std::size_t n = g.size();
   std::pmr::vector<int> index(n, -1, mem), low(n, 0, mem), comp(n, -1, mem);
   std::pmr::vector<char> on(n, 0, mem);
   std::pmr::vector<std::uint32_t> stack(mem);
-  std::pmr::vector<std::pair<std::uint32_t, std::size_t>> call(mem);
+  // The nodes being explored, each with the position of its next edge in g.dst.
+  std::pmr::vector<std::pair<std::uint32_t, std::uint32_t>> call(mem);
   int counter = 0;
   count = 0;
   for (std::uint32_t root = 0; root < n; ++root) {
@@ -36,13 +50,13 @@ std::pmr::vector<int> scc_all(const Adj& adj, int& count, std::pmr::memory_resou
       index[s] = low[s] = counter++;
       stack.push_back(s);
       on[s] = true;
-      call.emplace_back(s, 0);
+      call.emplace_back(s, g.first[s]);
     };
     push(root);
     while (!call.empty()) {
       auto& [s, next] = call.back();
-      if (next < adj[s].size()) {
-        std::uint32_t d = adj[s][next++];
+      if (next < g.first[s + 1]) {
+        std::uint32_t d = g.dst[next++];
         if (index[d] < 0)
           push(d);
         else if (on[d])
@@ -67,65 +81,71 @@ std::pmr::vector<int> scc_all(const Adj& adj, int& count, std::pmr::memory_resou
   return comp;
 }
 
-/// Weak acceptance, usefulness and colours of a subset automaton: `dadj`
-/// lists the successors of each subset (one per edge), `sets` the states of
-/// `a` in each subset, and `meets(p, i, q, j)` whether edge i of subset p
-/// and edge j of state q of `a` share a letter.
-template <class Sets, class Meets>
-void weak_colors(const Adj& dadj, const Sets& sets, const Nba& a, Meets meets,
-                 std::vector<bool>& acc, std::vector<bool>& useful,
+/// Weak acceptance, usefulness and colours of a subset automaton: row p of
+/// `dadj` lists the successors of subset p (one per edge), row p of `sets`
+/// the states of `a` in it (sorted), and `meets(p, k, q, j)` says whether
+/// edge k of subset p and edge j of state q of `a` share a letter. Sets
+/// acc[p] (weak acceptance of p's component) and useful[p] (whether p
+/// reaches an accepting component).
+template <class Meets>
+void weak_colors(const Csr& dadj, const Csr& sets, const Nba& a, Meets meets,
+                 std::pmr::vector<char>& acc, std::pmr::vector<char>& useful,
                  std::pmr::memory_resource* mem) {
   const std::size_t n = dadj.size();
   int ncomp = 0;
   std::pmr::vector<int> comp = scc_all(dadj, ncomp, mem);
-  // Product nodes (subset, state of a) inside each component; the subsets
-  // are sorted, so node (p, q) is offset[p] plus the rank of q in sets[p].
-  std::pmr::vector<std::uint32_t> offset(n + 1, 0, mem);
+  // Product nodes (subset, state of a) inside each component: node
+  // (p, sets.dst[i]) is node i, the rows of `sets` being end to end.
+  Csr padj(mem);
   for (StateId p = 0; p < n; ++p)
-    offset[p + 1] = offset[p] + static_cast<std::uint32_t>(sets[p].size());
-  std::pmr::vector<std::pair<StateId, StateId>> pnode(mem);
-  pnode.reserve(offset[n]);
-  for (StateId p = 0; p < n; ++p)
-    for (StateId q : sets[p]) pnode.emplace_back(p, q);
-  Adj padj(pnode.size(), mem);
-  for (std::uint32_t i = 0; i < pnode.size(); ++i) {
-    auto [p, q] = pnode[i];
-    for (std::size_t k = 0; k < dadj[p].size(); ++k) {
-      const StateId dst = dadj[p][k];
-      if (comp[dst] != comp[p]) continue;
-      for (std::size_t j = 0; j < a.out[q].size(); ++j)
-        if (meets(p, k, q, j)) {
-          const auto& set = sets[dst];
-          auto it = std::lower_bound(set.begin(), set.end(), a.out[q][j].dst);
-          if (it != set.end() && *it == a.out[q][j].dst)
-            padj[i].push_back(offset[dst] + static_cast<std::uint32_t>(it - set.begin()));
-        }
+    for (StateId q : sets.row(p)) {
+      const auto succ = dadj.row(p);
+      for (std::size_t k = 0; k < succ.size(); ++k) {
+        const StateId dst = succ[k];
+        if (comp[dst] != comp[p]) continue;
+        const auto set = sets.row(dst);
+        for (std::size_t j = 0; j < a.out[q].size(); ++j)
+          if (meets(p, k, q, j)) {
+            auto it = std::lower_bound(set.begin(), set.end(), a.out[q][j].dst);
+            if (it != set.end() && *it == a.out[q][j].dst)
+              padj.dst.push_back(sets.first[dst] + static_cast<std::uint32_t>(it - set.begin()));
+          }
+      }
+      padj.end_row();
     }
-  }
   int npcomp = 0;
   std::pmr::vector<int> pcomp = scc_all(padj, npcomp, mem);
   std::pmr::vector<char> pcomp_cycle(npcomp, 0, mem), pcomp_acc(npcomp, 0, mem);
-  for (std::uint32_t i = 0; i < pnode.size(); ++i) {
-    if (a.accepting[pnode[i].second]) pcomp_acc[pcomp[i]] = true;
-    for (std::uint32_t j : padj[i])
+  for (std::uint32_t i = 0; i < padj.size(); ++i) {
+    if (a.accepting[sets.dst[i]]) pcomp_acc[pcomp[i]] = true;
+    for (std::uint32_t j : padj.row(i))
       if (pcomp[j] == pcomp[i]) pcomp_cycle[pcomp[i]] = true;
   }
   std::pmr::vector<char> comp_acc(ncomp, 0, mem);
-  for (std::uint32_t i = 0; i < pnode.size(); ++i)
-    if (pcomp_cycle[pcomp[i]] && pcomp_acc[pcomp[i]]) comp_acc[comp[pnode[i].first]] = true;
+  for (StateId p = 0; p < n; ++p)
+    for (std::uint32_t i = sets.first[p]; i < sets.first[p + 1]; ++i)
+      if (pcomp_cycle[pcomp[i]] && pcomp_acc[pcomp[i]]) comp_acc[comp[p]] = true;
   std::pmr::vector<char> comp_cycle(ncomp, 0, mem);
   for (StateId p = 0; p < n; ++p)
-    for (std::uint32_t t : dadj[p])
+    for (std::uint32_t t : dadj.row(p))
       if (comp[t] == comp[p]) comp_cycle[comp[p]] = true;
+  // The members of each component (counting sort): row c of `members`.
+  Csr members(mem);
+  members.first.assign(ncomp + 1, 0);
+  for (StateId p = 0; p < n; ++p) ++members.first[comp[p] + 1];
+  for (int c = 0; c < ncomp; ++c) members.first[c + 1] += members.first[c];
+  members.dst.resize(n);
+  {
+    std::pmr::vector<std::uint32_t> fill(members.first.begin(), members.first.end() - 1, mem);
+    for (StateId p = 0; p < n; ++p) members.dst[fill[comp[p]]++] = p;
+  }
   // ---- useful states: those reaching an accepting component ----
   // Tarjan numbers components in reverse topological order.
   std::pmr::vector<char> useful_comp(ncomp, 0, mem);
-  std::pmr::vector<std::pmr::vector<StateId>> members(ncomp, mem);
-  for (StateId p = 0; p < n; ++p) members[comp[p]].push_back(p);
   for (int c = 0; c < ncomp; ++c) {
     bool u = comp_acc[c] && comp_cycle[c];
-    for (StateId p : members[c])
-      for (std::uint32_t t : dadj[p])
+    for (StateId p : members.row(c))
+      for (std::uint32_t t : dadj.row(p))
         if (comp[t] != c && useful_comp[comp[t]]) u = true;
     useful_comp[c] = u;
   }
@@ -138,8 +158,8 @@ void weak_colors(const Adj& dadj, const Sets& sets, const Nba& a, Meets meets,
   for (int c = 0; c < ncomp; ++c) {
     if (!useful_comp[c]) continue;
     int m = top;
-    for (StateId p : members[c])
-      for (std::uint32_t t : dadj[p])
+    for (StateId p : members.row(c))
+      for (std::uint32_t t : dadj.row(p))
         if (comp[t] != c && useful_comp[comp[t]]) m = std::min(m, color[comp[t]]);
     if (!comp_cycle[c])
       color[c] = m;
@@ -148,8 +168,8 @@ void weak_colors(const Adj& dadj, const Sets& sets, const Nba& a, Meets meets,
     else
       color[c] = m % 2 == 1 ? m : m - 1;
   }
-  acc.assign(n, false);
-  useful.assign(n, false);
+  acc.assign(n, 0);
+  useful.assign(n, 0);
   for (StateId p = 0; p < n; ++p) {
     acc[p] = color[comp[p]] % 2 == 0;
     useful[p] = useful_comp[comp[p]];
@@ -158,21 +178,19 @@ void weak_colors(const Adj& dadj, const Sets& sets, const Nba& a, Meets meets,
 
 /// Whether the quotient of Moore's partition beats `bound`: `num` classes
 /// of the useful states (class c represented by rep[c]), an edge per class
-/// and class of a useful successor of its representative (`succ(p, f)`
-/// calls f on each successor of subset p).
-template <class Succ>
-bool beats(const WdbaBound& bound, std::size_t num, const std::vector<StateId>& rep,
-           const std::vector<std::size_t>& cls, const std::vector<bool>& useful, Succ succ) {
+/// and class of a useful successor of its representative (row p of `succ`).
+bool beats(const WdbaBound& bound, std::size_t num, const std::pmr::vector<StateId>& rep,
+           const std::pmr::vector<std::uint32_t>& cls, const std::pmr::vector<char>& useful,
+           const Csr& succ) {
   if (num != bound.states) return num < bound.states;
   std::size_t edges = 0;
   std::vector<std::size_t> last(num, SIZE_MAX);  // the class whose edge to it was counted
   for (std::size_t c = 0; c < num && edges < bound.edges; ++c)
-    succ(rep[c], [&](StateId dst) {
+    for (StateId dst : succ.row(rep[c]))
       if (useful[dst] && last[cls[dst]] != c) {
         last[cls[dst]] = c;
         ++edges;
       }
-    });
   return edges < bound.edges;
 }
 
@@ -182,24 +200,21 @@ bool beats(const WdbaBound& bound, const Nba& r) {
          (r.num_states() == bound.states && r.num_edges() < bound.edges);
 }
 
-/// Dense ids of distinct vectors (the subsets of the subset construction,
-/// the signatures of Moore's refinement), in order of first appearance:
-/// a 64-bit hash of the vector, checked against the stored vector, with
-/// colliding hashes probing on. The vectors are stored end to end in one
-/// array (in `mem`): no allocation per vector.
-template <class T>
-class VectorIds {
+/// Dense ids of distinct word strings (the subsets of the subset
+/// construction as bit sets, the signatures of Moore's refinement), in order
+/// of first appearance: a 64-bit hash of the string, checked against the
+/// stored string, with colliding hashes probing on. The strings are stored
+/// end to end in one array (in `mem`): no allocation per string.
+class StringIds {
  public:
-  /// Ids stored in `mem`, for about `expected` vectors before the index grows.
-  VectorIds(std::pmr::memory_resource* mem, std::size_t expected)
+  /// Ids stored in `mem`, for about `expected` strings before the index grows.
+  StringIds(std::pmr::memory_resource* mem, std::size_t expected)
       : expected_(expected), ids_(expected), data_(mem), start_(1, 0, mem) {}
 
-  /// The id of `v` (a contiguous range of T), and whether it is new (then a
-  /// copy is stored).
-  template <class Range>
-  std::pair<std::uint32_t, bool> get(const Range& v) {
+  /// The id of `v`, and whether it is new (then a copy is stored).
+  std::pair<std::uint32_t, bool> get(std::span<const std::uint32_t> v) {
     std::uint64_t h = 0xCBF29CE484222325ull ^ v.size();
-    for (const T& x : v) h = (h ^ static_cast<std::uint64_t>(x)) * 0x100000001B3ull;
+    for (std::uint32_t x : v) h = (h ^ x) * 0x100000001B3ull;
     if (h == FlatMap<std::uint32_t>::kEmpty) h = 0;
     for (;; h = next_probe_key(h)) {
       auto [slot, fresh] = ids_.try_emplace(h, static_cast<std::uint32_t>(size()));
@@ -208,28 +223,70 @@ class VectorIds {
         start_.push_back(static_cast<std::uint32_t>(data_.size()));
         return {*slot, true};
       }
-      const std::span<const T> old = (*this)[*slot];
+      const std::span<const std::uint32_t> old = (*this)[*slot];
       if (std::equal(old.begin(), old.end(), v.begin(), v.end())) return {*slot, false};
     }
   }
   std::size_t size() const { return start_.size() - 1; }
-  /// Forgets every vector (keeps the memory).
+  /// Forgets every string (keeps the memory).
   void clear() {
     ids_.clear(expected_);
     data_.clear();
     start_.resize(1);
   }
-  /// The stored vector of an id (valid until the next get()).
-  std::span<const T> operator[](std::size_t id) const {
+  /// The stored string of an id (valid until the next get()).
+  std::span<const std::uint32_t> operator[](std::size_t id) const {
     return {data_.data() + start_[id], data_.data() + start_[id + 1]};
   }
 
  private:
   std::size_t expected_;
   FlatMap<std::uint32_t> ids_;
-  std::pmr::vector<T> data_;
-  std::pmr::vector<std::uint32_t> start_;  // vector i is data_[start_[i], start_[i+1])
+  std::pmr::vector<std::uint32_t> data_;
+  std::pmr::vector<std::uint32_t> start_;  // string i is data_[start_[i], start_[i+1])
 };
+
+/// Moore's partition of the useful states of a weak DBA: the classes in
+/// cls[p] (0 .. the returned count - 1, in order of first appearance),
+/// refined from {accepting, rejecting} by `signature(p, cls, sig)` (which
+/// fills sig, of size `sig_size`, from the classes of p's successors) until
+/// stable. Returns 0 as soon as there are more than `max_classes` classes
+/// (refinement only splits them).
+template <class Signature>
+std::size_t moore(const std::pmr::vector<char>& acc, const std::pmr::vector<char>& useful,
+                  std::size_t sig_size, std::size_t max_classes, Signature signature,
+                  std::pmr::vector<std::uint32_t>& cls, std::pmr::memory_resource* mem) {
+  const std::size_t n = acc.size();
+  cls.assign(n, 0);
+  std::size_t num = 0;
+  {
+    int first_acc = -1, first_rej = -1;
+    for (StateId p = 0; p < n; ++p) {
+      if (!useful[p]) continue;
+      int& slot = acc[p] ? first_acc : first_rej;
+      if (slot < 0) slot = static_cast<int>(num++);
+      cls[p] = static_cast<std::uint32_t>(slot);
+    }
+  }
+  std::pmr::vector<std::uint32_t> ncls(n, 0, mem), sig(sig_size, 0, mem);
+  // On the heap (the signatures of one round take states x sig_size words),
+  // reused from round to round.
+  StringIds of_sig(std::pmr::new_delete_resource(), n);
+  for (;;) {
+    of_sig.clear();
+    for (StateId p = 0; p < n; ++p) {
+      if (!useful[p]) continue;
+      signature(p, cls, sig);
+      ncls[p] = of_sig.get(sig).first;
+    }
+    const std::size_t nnum = of_sig.size();
+    if (nnum > max_classes) return 0;
+    const bool stable = nnum == num;
+    cls.swap(ncls);
+    num = nnum;
+    if (stable) return num;
+  }
+}
 
 /// minimize_wdba on explicit letter sets, when the guards of `a` depend on
 /// at most LetterSpace::kMaxVars variables: the same subsets in the same
@@ -240,42 +297,45 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
                                                          const WdbaBound& bound) {
   Scratch scratch;
   std::pmr::memory_resource* mem = scratch.get();
-  std::vector<bdd> guards;
-  for (const auto& edges : a.out)
-    for (const NbaEdge& e : edges) guards.push_back(e.guard);
-  std::optional<LetterSpace> space = LetterSpace::of(guards, mem);
+  // The letters of every edge, state after state (edge j of q at efirst[q] + j).
+  std::pmr::vector<std::uint32_t> efirst(a.num_states() + 1, 0, mem);
+  std::pmr::vector<int> guards(mem);
+  for (StateId q = 0; q < a.num_states(); ++q) {
+    efirst[q + 1] = efirst[q] + static_cast<std::uint32_t>(a.out[q].size());
+    for (const NbaEdge& e : a.out[q]) guards.push_back(e.guard.id());
+  }
+  std::optional<LetterSpace> space = LetterSpace::of_roots(guards, mem);
   if (!space) return std::nullopt;
   const unsigned words = space->words();
-  std::pmr::vector<std::pmr::vector<LetterSet>> amask(a.num_states(), mem);
-  for (StateId q = 0; q < a.num_states(); ++q)
-    for (const NbaEdge& e : a.out[q]) amask[q].push_back(space->letters(e.guard));
+  std::pmr::vector<LetterSet> amask(mem);
+  amask.reserve(guards.size());
+  for (const auto& edges : a.out)
+    for (const NbaEdge& e : edges) amask.push_back(space->letters(e.guard));
   // ---- subset construction ----
-  VectorIds<StateId> ids(mem, 2 * a.num_states() + 8);
-  const VectorIds<StateId>& sets = ids;
-  std::pmr::vector<std::pmr::vector<std::pair<StateId, LetterSet>>> dout(
-      mem);  // sorted by destination
-  std::pmr::deque<StateId> todo(mem);
-  auto get = [&](const std::pmr::vector<StateId>& s) -> StateId {
-    auto [id, fresh] = ids.get(s);
-    if (fresh) {
-      dout.emplace_back();
-      todo.push_back(id);
-    }
-    return id;
-  };
-  const StateId initial = get(std::pmr::vector<StateId>({a.initial}, mem));
+  // Subsets as bit sets of `sw` 32-bit words, numbered in order of
+  // discovery, which is also the (breadth-first) order of their expansion.
+  const std::size_t sw = (a.num_states() + 31) / 32;
+  StringIds sets(mem, 2 * a.num_states() + 8);
+  std::pmr::vector<std::uint32_t> bits(sw, 0, mem);
+  bits[a.initial / 32] = std::uint32_t{1} << a.initial % 32;
+  const StateId initial = sets.get(bits).first;
+  // The edges of the subsets, subset after subset, each subset's sorted by
+  // destination: row p of `dadj`, their letters in dlet.
+  Csr dadj(mem);
+  std::pmr::vector<LetterSet> dlet(mem);
   // Buffers reused from subset to subset.
   std::pmr::vector<std::pair<StateId, const LetterSet*>> edges(mem);
   std::pmr::vector<LetterSet> atoms(mem), seen_guards(mem), next(mem);
-  std::pmr::vector<StateId> succ(mem);
-  while (!todo.empty()) {
+  for (StateId p = 0; p < sets.size(); ++p) {
     if (sets.size() > max_states) return std::optional<Nba>{};
-    const StateId p = todo.front();
-    todo.pop_front();
     edges.clear();
-    for (StateId q : sets[p])
-      for (std::size_t j = 0; j < a.out[q].size(); ++j)
-        edges.emplace_back(a.out[q][j].dst, &amask[q][j]);
+    const auto set = sets[p];
+    for (std::size_t w = 0; w < sw; ++w)
+      for (std::uint32_t m = set[w]; m != 0; m &= m - 1) {
+        const auto q = static_cast<StateId>(32 * w + static_cast<unsigned>(__builtin_ctz(m)));
+        for (std::size_t j = 0; j < a.out[q].size(); ++j)
+          edges.emplace_back(a.out[q][j].dst, &amask[efirst[q] + j]);
+      }
     atoms.clear();
     LetterSet any{};
     for (const auto& e : edges)
@@ -298,31 +358,40 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
       }
       atoms.swap(next);
     }
+    const std::uint32_t row = dadj.first.back();
     for (const LetterSet& at : atoms) {
-      succ.clear();
+      std::fill(bits.begin(), bits.end(), 0);
       for (const auto& e : edges)
-        if (space->intersects(*e.second, at)) succ.push_back(e.first);
-      std::sort(succ.begin(), succ.end());
-      succ.erase(std::unique(succ.begin(), succ.end()), succ.end());
-      const StateId t = get(succ);
-      auto& es = dout[p];
-      auto it = std::lower_bound(es.begin(), es.end(), t,
-                                 [](const auto& e, StateId d) { return e.first < d; });
-      if (it != es.end() && it->first == t)
-        for (unsigned w = 0; w < words; ++w) it->second[w] |= at[w];
-      else
-        es.insert(it, {t, at});
+        if (space->intersects(*e.second, at)) bits[e.first / 32] |= std::uint32_t{1} << e.first % 32;
+      const StateId t = sets.get(bits).first;
+      // Into the row, kept sorted by destination; atoms to one destination
+      // are joined.
+      std::uint32_t i = row;
+      while (i < dadj.dst.size() && dadj.dst[i] < t) ++i;
+      if (i < dadj.dst.size() && dadj.dst[i] == t) {
+        for (unsigned w = 0; w < words; ++w) dlet[i][w] |= at[w];
+        continue;
+      }
+      dadj.dst.insert(dadj.dst.begin() + i, t);
+      dlet.insert(dlet.begin() + i, at);
     }
+    dadj.end_row();
   }
   const std::size_t n = sets.size();
-  Adj dadj(n, mem);
-  for (StateId p = 0; p < n; ++p)
-    for (const auto& e : dout[p]) dadj[p].push_back(e.first);
-  std::vector<bool> acc, useful;
+  // The states of each subset, as sorted rows.
+  Csr states(mem);
+  for (StateId p = 0; p < n; ++p) {
+    const auto set = sets[p];
+    for (std::size_t w = 0; w < sw; ++w)
+      for (std::uint32_t m = set[w]; m != 0; m &= m - 1)
+        states.dst.push_back(static_cast<StateId>(32 * w + static_cast<unsigned>(__builtin_ctz(m))));
+    states.end_row();
+  }
+  std::pmr::vector<char> acc(mem), useful(mem);
   weak_colors(
-      dadj, sets, a,
+      dadj, states, a,
       [&](StateId p, std::size_t k, StateId q, std::size_t j) {
-        return space->intersects(dout[p][k].second, amask[q][j]);
+        return space->intersects(dlet[dadj.first[p] + k], amask[efirst[q] + j]);
       },
       acc, useful, mem);
   if (!useful[initial]) {
@@ -333,61 +402,33 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
     return std::optional<Nba>(std::move(empty));
   }
   // ---- Moore minimization: per letter, the class of the successor ----
-  std::vector<std::size_t> cls(n, 0);
-  std::size_t num = 0;
-  {
-    int first_acc = -1, first_rej = -1;
-    for (StateId p = 0; p < n; ++p) {
-      if (!useful[p]) continue;
-      int& slot = acc[p] ? first_acc : first_rej;
-      if (slot < 0) slot = static_cast<int>(num++);
-      cls[p] = static_cast<std::size_t>(slot);
-    }
-  }
   const unsigned letters = space->num_letters();
-  std::vector<std::size_t> ncls(n, 0);
-  std::vector<std::int32_t> sig(letters + 1);
-  // On the heap (the signatures of one round take states x letters words),
-  // reused from round to round.
-  VectorIds<std::int32_t> of_sig(std::pmr::new_delete_resource(), n);
-  for (;;) {
-    of_sig.clear();
-    for (StateId p = 0; p < n; ++p) {
-      if (!useful[p]) continue;
-      std::fill(sig.begin(), sig.end(), -1);
-      sig[letters] = acc[p] ? 1 : 0;
-      for (const auto& [dst, m] : dout[p]) {
-        if (!useful[dst]) continue;
-        for (unsigned w = 0; w < words; ++w)
-          for (std::uint64_t bits = m[w]; bits != 0; bits &= bits - 1)
-            sig[64 * w + static_cast<unsigned>(__builtin_ctzll(bits))] =
-                static_cast<std::int32_t>(cls[dst]);
-      }
-      ncls[p] = of_sig.get(sig).first;
-    }
-    const std::size_t nnum = of_sig.size();
-    // Refinement only splits classes: the quotient has at least nnum states.
-    if (nnum > bound.states) return std::optional<Nba>{};
-    const bool stable = nnum == num;
-    cls.swap(ncls);
-    num = nnum;
-    if (stable) break;
-  }
-  std::vector<StateId> rep(num, UINT32_MAX);
+  std::pmr::vector<std::uint32_t> cls(mem);
+  const std::size_t num = moore(
+      acc, useful, letters + 1, bound.states,
+      [&](StateId p, const std::pmr::vector<std::uint32_t>& c, std::pmr::vector<std::uint32_t>& sig) {
+        std::fill(sig.begin(), sig.end(), UINT32_MAX);
+        sig[letters] = acc[p] ? 1 : 0;
+        for (std::uint32_t i = dadj.first[p]; i < dadj.first[p + 1]; ++i) {
+          if (!useful[dadj.dst[i]]) continue;
+          for (unsigned w = 0; w < words; ++w)
+            for (std::uint64_t b = dlet[i][w]; b != 0; b &= b - 1)
+              sig[64 * w + static_cast<unsigned>(__builtin_ctzll(b))] = c[dadj.dst[i]];
+        }
+      },
+      cls, mem);
+  if (num == 0) return std::optional<Nba>{};
+  std::pmr::vector<StateId> rep(num, UINT32_MAX, mem);
   for (StateId p = 0; p < n; ++p)
     if (useful[p] && rep[cls[p]] == UINT32_MAX) rep[cls[p]] = p;
-  if (!beats(bound, num, rep, cls, useful, [&](StateId p, auto f) {
-        for (const auto& e : dout[p]) f(e.first);
-      }))
-    return std::optional<Nba>{};
+  if (!beats(bound, num, rep, cls, useful, dadj)) return std::optional<Nba>{};
   Nba r;
   r.aps = a.aps;
   for (std::size_t c = 0; c < num; ++c) r.add_state(acc[rep[c]]);
-  r.initial = static_cast<StateId>(cls[initial]);
+  r.initial = cls[initial];
   for (std::size_t c = 0; c < num; ++c)
-    for (const auto& [dst, m] : dout[rep[c]])
-      if (useful[dst])
-        r.add_edge(static_cast<StateId>(c), static_cast<StateId>(cls[dst]), space->to_bdd(m));
+    for (std::uint32_t i = dadj.first[rep[c]]; i < dadj.first[rep[c] + 1]; ++i)
+      if (useful[dadj.dst[i]]) r.add_edge(static_cast<StateId>(c), cls[dadj.dst[i]], space->to_bdd(dlet[i]));
   return std::optional<Nba>(std::move(r));
 }
 
@@ -450,12 +491,16 @@ std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states, WdbaBound
   const std::size_t n = d.num_states();
   // ---- weak acceptance ----
   Scratch scratch;
-  Adj dadj(n, scratch.get());
-  for (StateId p = 0; p < n; ++p)
-    for (const NbaEdge& e : d.out[p]) dadj[p].push_back(e.dst);
-  std::vector<bool> acc, useful;
+  Csr dadj(scratch.get()), states(scratch.get());
+  for (StateId p = 0; p < n; ++p) {
+    for (const NbaEdge& e : d.out[p]) dadj.dst.push_back(e.dst);
+    dadj.end_row();
+    states.dst.insert(states.dst.end(), sets[p].begin(), sets[p].end());
+    states.end_row();
+  }
+  std::pmr::vector<char> acc(scratch.get()), useful(scratch.get());
   weak_colors(
-      dadj, sets, a,
+      dadj, states, a,
       [&](StateId p, std::size_t k, StateId q, std::size_t j) {
         return (a.out[q][j].guard & d.out[p][k].guard) != bddfalse;
       },
