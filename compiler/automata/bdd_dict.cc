@@ -31,6 +31,11 @@ void ensure_bdd_init() {
   // collection frees too little): the translations' nodes then stay close
   // together in memory; 1 << 18 nodes made first translations slower.
   bdd_init(1 << 14, 1 << 14);
+  // The operator caches grow with the node table (one entry per node):
+  // with fixed 16K-entry caches the largest bench formula took 74 ms, with
+  // growing ones 51 ms (ratio 2: 64 ms, 4: 73 ms); the whole bench then
+  // peaks at 18 MB instead of 11 MB.
+  bdd_setcacheratio(1);
   bdd_setvarnum(2);
   bdd_gbc_hook(quiet_gbc);
   bdd_setmaxincrease(1 << 22);
