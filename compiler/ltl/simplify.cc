@@ -394,6 +394,11 @@ F prune(Op op, F built) {
     if (!dead[i]) out.push_back(kids[i]);
   for (std::size_t i = 0; i < out.size(); ++i)
     for (std::size_t j = i + 1; j < out.size(); ++j) {
+      // imp() needs a shared proposition or a constant (the negation has
+      // the same ones): skip building the negation otherwise.
+      if ((out[i].ap_mask() & out[j].ap_mask()) == 0 && !out[i].has_constant() &&
+          !out[j].has_constant())
+        continue;
       if (is_and && imp(out[i], negate_nnf(out[j]))) return F::ff();
       if (!is_and && imp(negate_nnf(out[i]), out[j])) return F::tt();
     }
