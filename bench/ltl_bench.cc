@@ -5,11 +5,18 @@
 // maximum translation time, and whether the targets are met (states <= Spot
 // -B per suite, no formula over 1 s, median under 0.1 ms).
 //
-// Usage: bench_ltl [DIR] [--per-formula] [--repeat N]
+// Usage: bench_ltl [DIR] [--runs N] [--repeat N] [--per-formula] [--list]
 //   DIR defaults to $VRPC_LTL_BENCH_DIR, else the compiled-in path.
+//   --runs N (default 5): the suites are translated N times, each time in a
+//   fresh process (so every formula's time is its first translation in a
+//   process, after one warm-up); a suite's median is the median of the N
+//   runs' medians, its max the largest time of any run. The automata must
+//   be the same in every run.
+//   --repeat N: each formula's time is the best of N translations in a row.
 //   --per-formula lists every formula where we have more states than Spot -B,
 //   and every formula taking over 10 ms; --list prints the states, edges
-//   and time of every formula.
+//   and time of every formula (both imply --runs 1). --raw (used by --runs)
+//   prints `suite k states edges ms` per formula.
 // bench_ltl --formula TEXT prints the simplified formula and the automaton
 // size of one formula (for investigating); with BENCH_DUMP=1 also the
 // reduced TGBA and the automaton, with BENCH_DEGEN=1 the SCCs of the TGBA
@@ -21,6 +28,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -198,13 +206,74 @@ std::map<std::string, std::vector<Ref>> read_reference(const std::string& path) 
   return out;
 }
 
-}  // namespace
+/// One formula of a suite, translated: its automaton's size and the time of
+/// the translation.
+struct Measured {
+  long states = 0, edges = 0;
+  double ms = 0;
+};
 
-int main(int argc, char** argv) {
+/// Translates every formula of every suite in order, after a warm-up
+/// translation (BuDDy's tables are allocated by the first one), each the
+/// best of `repeat` (the memo tables of the simplifier then help the later
+/// ones). Each formula is parsed just before its translation. With `list`,
+/// prints each formula's line as it goes (`suite[k] states edges time`).
+std::vector<std::vector<Measured>> measure(const std::vector<std::vector<std::string>>& formulas,
+                                           int repeat, const char* const* list) {
+  vrpc::automata::translate(Formula::F(Formula::ap("warm_up")));
+  std::vector<std::vector<Measured>> out(formulas.size());
+  for (std::size_t i = 0; i < formulas.size(); ++i)
+    for (std::size_t k = 0; k < formulas[i].size(); ++k) {
+      Formula f = parse(formulas[i][k]);
+      double best = 1e100;
+      vrpc::automata::Nba a;
+      for (int rep = 0; rep < repeat; ++rep) {
+        auto t0 = std::chrono::steady_clock::now();
+        a = vrpc::automata::translate(f);
+        auto t1 = std::chrono::steady_clock::now();
+        best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
+        if (best > 200) break;
+      }
+      out[i].push_back({static_cast<long>(a.num_states()), static_cast<long>(a.num_edges()), best});
+      if (list)
+        std::printf("%s[%zu] %zu %zu %.4f ms\n", list[i], k, a.num_states(), a.num_edges(), best);
+    }
+  return out;
+}
+
+/// `s` quoted for /bin/sh.
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+/// The measurements printed by `cmd` (a bench_ltl --raw: one line
+/// `suite k states edges ms` per formula); empty when it fails or misses a
+/// formula.
+std::vector<std::vector<Measured>> read_raw(const std::string& cmd,
+                                            const std::vector<std::vector<std::string>>& formulas) {
+  std::vector<std::vector<Measured>> out(formulas.size());
+  for (std::size_t i = 0; i < formulas.size(); ++i) out[i].resize(formulas[i].size());
+  std::vector<std::vector<bool>> seen(formulas.size());
+  for (std::size_t i = 0; i < formulas.size(); ++i) seen[i].assign(formulas[i].size(), false);
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) return {};
+  std::size_t i = 0, k = 0;
+  Measured m;
+  while (std::fscanf(p, "%zu %zu %ld %ld %lf", &i, &k, &m.states, &m.edges, &m.ms) == 5)
+    if (i < out.size() && k < out[i].size()) out[i][k] = m, seen[i][k] = true;
+  if (pclose(p) != 0) return {};
+  for (const auto& v : seen)
+    if (std::find(v.begin(), v.end(), false) != v.end()) return {};
+  return out;
+}
+
+int bench_main(int argc, char** argv) {
   std::string dir = VRPC_LTL_BENCH_DIR;
   if (const char* e = std::getenv("VRPC_LTL_BENCH_DIR")) dir = e;
-  bool per_formula = false, list_all = false;
-  int repeat = 1;
+  bool per_formula = false, list_all = false, raw = false;
+  int repeat = 1, runs = 5;
   for (int i = 1; i < argc; ++i) {
     std::string a = argv[i];
     if (a == "--per-formula")
@@ -269,35 +338,66 @@ int main(int argc, char** argv) {
       return 0;
     } else if (a == "--repeat" && i + 1 < argc)
       repeat = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--runs" && i + 1 < argc)
+      runs = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--raw")
+      raw = true;
     else
       dir = a;
   }
-  auto ref = read_reference(dir + "/reference.csv");
+  if (list_all || per_formula || raw) runs = 1;
   const char* suites[] = {"paper", "robotics", "dac", "families", "random"};
+  std::vector<std::vector<std::string>> formulas;
+  for (const char* suite : suites) formulas.push_back(read_lines(dir + "/" + suite + ".ltl"));
+  // measured[run][suite][k]: in this process for one run, else one fresh
+  // process per run (each with its own first translations).
+  std::vector<std::vector<std::vector<Measured>>> measured;
+  if (runs == 1) {
+    measured.push_back(measure(formulas, repeat, list_all ? suites : nullptr));
+  } else {
+    // This executable (a shell would take /proc/self/exe for itself).
+    const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
+    for (int run = 0; run < runs; ++run) {
+      const std::string cmd = shell_quote(self) + " --raw --repeat " +
+                              std::to_string(repeat) + " " + shell_quote(dir);
+      measured.push_back(read_raw(cmd, formulas));
+      if (measured.back().empty()) {
+        std::fprintf(stderr, "bench_ltl: run %d failed: %s\n", run + 1, cmd.c_str());
+        return 2;
+      }
+    }
+  }
+  if (raw) {
+    for (std::size_t i = 0; i < formulas.size(); ++i)
+      for (std::size_t k = 0; k < formulas[i].size(); ++k) {
+        const Measured& m = measured[0][i][k];
+        std::printf("%zu %zu %ld %ld %.6f\n", i, k, m.states, m.edges, m.ms);
+      }
+    return 0;
+  }
+  // The automata must not depend on the run.
+  for (std::size_t run = 1; run < measured.size(); ++run)
+    for (std::size_t i = 0; i < formulas.size(); ++i)
+      for (std::size_t k = 0; k < formulas[i].size(); ++k)
+        if (measured[run][i][k].states != measured[0][i][k].states ||
+            measured[run][i][k].edges != measured[0][i][k].edges) {
+          std::fprintf(stderr, "bench_ltl: %s[%zu] differs between runs 1 and %zu\n", suites[i],
+                       k, run + 1);
+          return 2;
+        }
+  auto ref = read_reference(dir + "/reference.csv");
   std::printf("%-9s %4s | %7s %7s | %7s %7s | %7s %7s | %9s %9s | %s\n", "suite", "n", "states",
               "edges", "ltl2ba", "edges", "spot-B", "edges", "median_ms", "max_ms", "target");
-  // Warm-up: BuDDy's tables are allocated by the first translation.
-  vrpc::automata::translate(Formula::F(Formula::ap("warm_up")));
   bool all_met = true;
   std::vector<std::string> bigger;
-  for (const char* suite : suites) {
-    auto formulas = read_lines(dir + "/" + suite + ".ltl");
+  std::string spread;  // the range of each suite's per-run medians
+  for (std::size_t i = 0; i < formulas.size(); ++i) {
+    const char* suite = suites[i];
     const auto& r = ref[suite];
     long st = 0, ed = 0, l2s = 0, l2e = 0, sps = 0, spe = 0, st70 = 0, sps70 = 0;
-    std::vector<double> times;
-    for (std::size_t k = 0; k < formulas.size(); ++k) {
-      Formula f = parse(formulas[k]);
-      double best = 1e100;
-      vrpc::automata::Nba a;
-      for (int rep = 0; rep < repeat; ++rep) {
-        auto t0 = std::chrono::steady_clock::now();
-        a = vrpc::automata::translate(f);
-        auto t1 = std::chrono::steady_clock::now();
-        best = std::min(best, std::chrono::duration<double, std::milli>(t1 - t0).count());
-        if (best > 200) break;
-      }
-      times.push_back(best);
-      long s = static_cast<long>(a.num_states()), e = static_cast<long>(a.num_edges());
+    for (std::size_t k = 0; k < formulas[i].size(); ++k) {
+      const Measured& m = measured[0][i][k];
+      const long s = m.states, e = m.edges;
       st += s;
       ed += e;
       Ref rf = k < r.size() ? r[k] : Ref{};
@@ -307,37 +407,50 @@ int main(int argc, char** argv) {
         st70 += s;
         if (rf.spot_states >= 0) sps70 += rf.spot_states;
       }
-      if (per_formula && best > 10)
+      if (per_formula && m.ms > 10)
         bigger.push_back(std::string(suite) + "[" + std::to_string(k) + "] slow " +
-                         std::to_string(best) + " ms, " + std::to_string(s) +
-                         " states: " + formulas[k]);
-      if (list_all)
-        std::printf("%s[%zu] %ld %ld %.4f ms\n", suite, k, static_cast<long>(s),
-                    static_cast<long>(e), best);
+                         std::to_string(m.ms) + " ms, " + std::to_string(s) +
+                         " states: " + formulas[i][k]);
       if (per_formula && rf.spot_states >= 0 && s > rf.spot_states)
         bigger.push_back(std::string(suite) + "[" + std::to_string(k) + "] ours " +
                          std::to_string(s) + " spot " + std::to_string(rf.spot_states) + ": " +
-                         formulas[k]);
+                         formulas[i][k]);
     }
-    std::vector<double> sorted = times;
-    std::sort(sorted.begin(), sorted.end());
-    double median = sorted.empty() ? 0 : sorted[sorted.size() / 2];
-    double mx = sorted.empty() ? 0 : sorted.back();
+    // The median of each run (the upper one for an even count), then the
+    // median of those; the largest time of any run.
+    std::vector<double> medians;
+    double mx = 0;
+    for (const auto& run : measured) {
+      std::vector<double> sorted;
+      for (const Measured& m : run[i]) sorted.push_back(m.ms);
+      std::sort(sorted.begin(), sorted.end());
+      medians.push_back(sorted.empty() ? 0 : sorted[sorted.size() / 2]);
+      if (!sorted.empty()) mx = std::max(mx, sorted.back());
+    }
+    std::sort(medians.begin(), medians.end());
+    const double median = medians[medians.size() / 2];
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "%s%s %.4f-%.4f", spread.empty() ? "" : ", ", suite,
+                  medians.front(), medians.back());
+    spread += buf;
     bool states_ok = st <= sps, max_ok = mx < 1000, median_ok = median < 0.1;
     bool met = states_ok && max_ok && median_ok;
     std::string note = std::string("states ") + (states_ok ? "met" : "NOT met") + ", max " +
                        (max_ok ? "met" : "NOT met") + ", median " + (median_ok ? "met" : "NOT met");
     if (std::string(suite) == "robotics") {
       bool met70 = st70 <= sps70;
-      note += " (all " + std::to_string(formulas.size()) + ": " + std::to_string(st) + " vs " +
-              std::to_string(sps) + "; on the " + std::to_string(r.size() - 2) +
+      note += " (all " + std::to_string(formulas[i].size()) + ": " + std::to_string(st) +
+              " vs " + std::to_string(sps) + "; on the " + std::to_string(r.size() - 2) +
               " with LTL2BA values: " + std::to_string(st70) + " vs " + std::to_string(sps70) +
               (met70 ? " met)" : " NOT met)");
     }
     all_met = all_met && met;
     std::printf("%-9s %4zu | %7ld %7ld | %7ld %7ld | %7ld %7ld | %9.4f %9.3f | %s\n", suite,
-                formulas.size(), st, ed, l2s, l2e, sps, spe, median, mx, note.c_str());
+                formulas[i].size(), st, ed, l2s, l2e, sps, spe, median, mx, note.c_str());
   }
+  if (runs > 1)
+    std::printf("median of %d runs, each in a fresh process; per-run medians (ms): %s\n", runs,
+                spread.c_str());
   for (const auto& b : bigger) std::printf("%s\n", b.c_str());
   if (std::getenv("VRPC_BDD_STATS")) {
     bddStat bs;
@@ -346,4 +459,15 @@ int main(int argc, char** argv) {
                  bs.produced, bs.nodenum, bs.freenodes, bs.varnum, bs.cachesize, bs.gbcnum);
   }
   return all_met ? 0 : 1;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return bench_main(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "bench_ltl: %s\n", e.what());
+    return 2;
+  }
 }
