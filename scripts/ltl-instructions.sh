@@ -25,7 +25,7 @@ done
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 valgrind --tool=callgrind --callgrind-out-file="$out/cg" \
-  --dump-before='vrpc::automata::translate(*' "$bin" > /dev/null 2>&1 || true
+  --dump-before='vrpc::automata::translate(*' "$bin" --runs 1 > /dev/null 2>&1 || true
 python3 - "$out" "$show" ../shared/bench/ltl <<'PY'
 import glob, os, re, sys
 out, show, bench = sys.argv[1], sys.argv[2] == "1", sys.argv[3]
