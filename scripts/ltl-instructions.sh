@@ -2,8 +2,8 @@
 # Instructions executed per formula by the LTL benchmark, deterministic
 # (callgrind; no timing noise): one profile dump before each call of
 # vrpc::automata::translate, so part k + 2 covers formula k (plus parsing
-# the next one; the last formula of a suite also covers the suite's summary
-# line). Prints, per suite, the median count (the same element as
+# the next one; before 6818dfa, the last formula of a suite also covered the
+# suite's summary line: ~60,000 instructions of printf). Prints, per suite, the median count (the same element as
 # bench_ltl's median: sorted[n / 2]), the sum over the 11 formulas around it,
 # and the largest count.
 #
