@@ -216,15 +216,18 @@ struct Measured {
 /// Translates every formula of every suite in order, after a warm-up
 /// translation (BuDDy's tables are allocated by the first one), each the
 /// best of `repeat` (the memo tables of the simplifier then help the later
-/// ones). Each formula is parsed just before its translation. With `list`,
-/// prints each formula's line as it goes (`suite[k] states edges time`).
-std::vector<std::vector<Measured>> measure(const std::vector<std::vector<std::string>>& formulas,
-                                           int repeat, const char* const* list) {
+/// ones). Each suite's file is read just before its translations, each
+/// formula parsed just before its own. With `list`, prints each formula's
+/// line as it goes (`suite[k] states edges time`).
+std::vector<std::vector<Measured>> measure(const std::string& dir,
+                                           const std::vector<std::string>& suites, int repeat,
+                                           bool list) {
   vrpc::automata::translate(Formula::F(Formula::ap("warm_up")));
-  std::vector<std::vector<Measured>> out(formulas.size());
-  for (std::size_t i = 0; i < formulas.size(); ++i)
-    for (std::size_t k = 0; k < formulas[i].size(); ++k) {
-      Formula f = parse(formulas[i][k]);
+  std::vector<std::vector<Measured>> out(suites.size());
+  for (std::size_t i = 0; i < suites.size(); ++i) {
+    const std::vector<std::string> formulas = read_lines(dir + "/" + suites[i] + ".ltl");
+    for (std::size_t k = 0; k < formulas.size(); ++k) {
+      Formula f = parse(formulas[k]);
       double best = 1e100;
       vrpc::automata::Nba a;
       for (int rep = 0; rep < repeat; ++rep) {
@@ -236,8 +239,10 @@ std::vector<std::vector<Measured>> measure(const std::vector<std::vector<std::st
       }
       out[i].push_back({static_cast<long>(a.num_states()), static_cast<long>(a.num_edges()), best});
       if (list)
-        std::printf("%s[%zu] %zu %zu %.4f ms\n", list[i], k, a.num_states(), a.num_edges(), best);
+        std::printf("%s[%zu] %zu %zu %.4f ms\n", suites[i].c_str(), k, a.num_states(),
+                    a.num_edges(), best);
     }
+  }
   return out;
 }
 
@@ -346,15 +351,19 @@ int bench_main(int argc, char** argv) {
       dir = a;
   }
   if (list_all || per_formula || raw) runs = 1;
-  const char* suites[] = {"paper", "robotics", "dac", "families", "random"};
-  std::vector<std::vector<std::string>> formulas;
-  for (const char* suite : suites) formulas.push_back(read_lines(dir + "/" + suite + ".ltl"));
+  const std::vector<std::string> suites = {"paper", "robotics", "dac", "families", "random"};
+  auto ref = read_reference(dir + "/reference.csv");
   // measured[run][suite][k]: in this process for one run, else one fresh
   // process per run (each with its own first translations).
   std::vector<std::vector<std::vector<Measured>>> measured;
+  std::vector<std::vector<std::string>> formulas;
   if (runs == 1) {
-    measured.push_back(measure(formulas, repeat, list_all ? suites : nullptr));
+    measured.push_back(measure(dir, suites, repeat, list_all));
+    for (const std::string& suite : suites)
+      formulas.push_back(read_lines(dir + "/" + suite + ".ltl"));
   } else {
+    for (const std::string& suite : suites)
+      formulas.push_back(read_lines(dir + "/" + suite + ".ltl"));
     // This executable (a shell would take /proc/self/exe for itself).
     const std::string self = std::filesystem::read_symlink("/proc/self/exe").string();
     for (int run = 0; run < runs; ++run) {
@@ -381,18 +390,17 @@ int bench_main(int argc, char** argv) {
       for (std::size_t k = 0; k < formulas[i].size(); ++k)
         if (measured[run][i][k].states != measured[0][i][k].states ||
             measured[run][i][k].edges != measured[0][i][k].edges) {
-          std::fprintf(stderr, "bench_ltl: %s[%zu] differs between runs 1 and %zu\n", suites[i],
-                       k, run + 1);
+          std::fprintf(stderr, "bench_ltl: %s[%zu] differs between runs 1 and %zu\n",
+                       suites[i].c_str(), k, run + 1);
           return 2;
         }
-  auto ref = read_reference(dir + "/reference.csv");
   std::printf("%-9s %4s | %7s %7s | %7s %7s | %7s %7s | %9s %9s | %s\n", "suite", "n", "states",
               "edges", "ltl2ba", "edges", "spot-B", "edges", "median_ms", "max_ms", "target");
   bool all_met = true;
   std::vector<std::string> bigger;
   std::string spread;  // the range of each suite's per-run medians
   for (std::size_t i = 0; i < formulas.size(); ++i) {
-    const char* suite = suites[i];
+    const char* suite = suites[i].c_str();
     const auto& r = ref[suite];
     long st = 0, ed = 0, l2s = 0, l2e = 0, sps = 0, spe = 0, st70 = 0, sps70 = 0;
     for (std::size_t k = 0; k < formulas[i].size(); ++k) {
