@@ -7,6 +7,7 @@
 //
 // Usage: bench_ltl [DIR] [--runs N] [--repeat N] [--per-formula] [--list]
 //   DIR defaults to $VRPC_LTL_BENCH_DIR, else the compiled-in path.
+//   Each run stays on the CPU it started on.
 //   --runs N (default 5): the suites are translated N times, each time in a
 //   fresh process (so every formula's time is its first translation in a
 //   process, after one warm-up); a suite's median is the median of the N
@@ -23,6 +24,8 @@
 // (states, marks of their edges) and the degeneralized sizes per order, with
 // BENCH_EQUIV=1 the pairs of TGBA states whose formulas imply each other
 // (checked by translation).
+#include <sched.h>
+
 #include <algorithm>
 #include <cctype>
 #include <chrono>
@@ -222,6 +225,14 @@ struct Measured {
 std::vector<std::vector<Measured>> measure(const std::string& dir,
                                            const std::vector<std::string>& suites, int repeat,
                                            bool list) {
+  // On the CPU it started on: a translation moved to another core midway
+  // would find that core's caches cold (what `taskset -c` does by hand).
+  if (const int cpu = sched_getcpu(); cpu >= 0) {
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(cpu, &one);
+    sched_setaffinity(0, sizeof one, &one);
+  }
   vrpc::automata::translate(Formula::F(Formula::ap("warm_up")));
   std::vector<std::vector<Measured>> out(suites.size());
   for (std::size_t i = 0; i < suites.size(); ++i) {
