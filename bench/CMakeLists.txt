@@ -27,6 +27,5 @@ target_compile_definitions(bench_locomotion PRIVATE VRPC_SOURCE_DIR="${PROJECT_S
 
 # bench_detector: the darknet YOLO detector on a darknet image list: per-class
 # AP, mAP@IoU and latency per frame (see bench/bench_detector.cc).
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn)
 add_executable(bench_detector bench_detector.cc)
 target_link_libraries(bench_detector PRIVATE vrpc_perception)

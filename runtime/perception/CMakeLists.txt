@@ -4,14 +4,14 @@
 # PCL and OpenCV headers stay inside a few .cc files (see README.md).
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(PCL 1.13 REQUIRED COMPONENTS common surface)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs dnn)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc dnn)
+find_package(PNG REQUIRED)
 vrpc_module(vrpc_perception vrpc_common Eigen3::Eigen ${PCL_LIBRARIES})
 get_target_property(_type vrpc_perception TYPE)
 if(_type STREQUAL "STATIC_LIBRARY")
   target_include_directories(vrpc_perception PRIVATE ${PCL_INCLUDE_DIRS})
   target_compile_definitions(vrpc_perception PRIVATE ${PCL_DEFINITIONS})
-  # Only yolo_detector.cc and image_file.cc include OpenCV; users link it (LINK_ONLY) but do
-  # not see its headers.
-  target_link_libraries(vrpc_perception PRIVATE opencv_core opencv_imgproc opencv_imgcodecs
-                        opencv_dnn)
+  # Only yolo_detector.cc includes OpenCV, only image_file.cc libpng; users link them
+  # (LINK_ONLY) but do not see their headers.
+  target_link_libraries(vrpc_perception PRIVATE opencv_core opencv_imgproc opencv_dnn PNG::PNG)
 endif()

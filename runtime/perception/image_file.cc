@@ -1,44 +1,79 @@
 #include "runtime/perception/image_file.h"
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include <png.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
 #include <stdexcept>
 
 namespace vrpc::perception {
 
-RgbImage read_rgb_image(const std::string& path) {
-  cv::Mat bgr;
-  try {
-    bgr = cv::imread(path, cv::IMREAD_COLOR);
-  } catch (const cv::Exception&) {
-    bgr.release();
+namespace {
+
+/// Reads a binary PPM (P6, maxval 255) into `out`; false when the file is
+/// not one.
+bool read_ppm(const std::string& path, RgbImage& out) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return false;
+  std::string magic;
+  in >> magic;
+  if (magic != "P6") return false;
+  // Width, height and maxval, with comment lines allowed between them.
+  int v[3];
+  for (int& x : v) {
+    while (in >> std::ws && in.peek() == '#') in.ignore(1 << 20, '\n');
+    if (!(in >> x) || x <= 0) return false;
   }
-  if (bgr.empty()) throw std::runtime_error(path + ": cannot read the image (PNG or PPM expected)");
-  cv::Mat rgb;
-  cv::cvtColor(bgr, rgb, cv::COLOR_BGR2RGB);
+  if (v[2] != 255 || v[0] > (1 << 15) || v[1] > (1 << 15)) return false;
+  in.get();  // the single whitespace before the raster
+  out.width = v[0];
+  out.height = v[1];
+  out.rgb.resize(static_cast<std::size_t>(out.width) * out.height * 3);
+  return static_cast<bool>(in.read(reinterpret_cast<char*>(out.rgb.data()),
+                                   static_cast<std::streamsize>(out.rgb.size())));
+}
+
+}  // namespace
+
+RgbImage read_rgb_image(const std::string& path) {
   RgbImage out;
-  out.width = rgb.cols;
-  out.height = rgb.rows;
-  out.rgb.assign(rgb.data, rgb.data + rgb.total() * 3);  // cvtColor output is continuous
-  return out;
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_file(&image, path.c_str()) != 0) {
+    image.format = PNG_FORMAT_RGB;  // gray, palette and alpha converted (alpha composed on black)
+    out.width = static_cast<int>(image.width);
+    out.height = static_cast<int>(image.height);
+    out.rgb.resize(PNG_IMAGE_SIZE(image));
+    if (png_image_finish_read(&image, nullptr, out.rgb.data(), 0, nullptr) != 0) return out;
+    png_image_free(&image);
+  } else if (read_ppm(path, out)) {
+    return out;
+  }
+  throw std::runtime_error(path + ": cannot read the image (PNG or PPM expected)");
 }
 
 void write_png(const std::string& path, const std::vector<std::uint8_t>& rgb, int width,
                int height) {
-  if (rgb.size() != static_cast<std::size_t>(width) * height * 3)
+  if (width <= 0 || height <= 0 || rgb.size() != static_cast<std::size_t>(width) * height * 3)
     throw std::invalid_argument("write_png: " + std::to_string(rgb.size()) + " bytes is not a " +
                                 std::to_string(width) + "x" + std::to_string(height) +
                                 " RGB image");
-  const cv::Mat view(height, width, CV_8UC3, const_cast<std::uint8_t*>(rgb.data()));
-  cv::Mat bgr;
-  cv::cvtColor(view, bgr, cv::COLOR_RGB2BGR);
-  bool ok = false;
-  try {
-    ok = cv::imwrite(path, bgr);
-  } catch (const cv::Exception&) {
-    ok = false;
+  png_image image;
+  std::memset(&image, 0, sizeof image);
+  image.version = PNG_IMAGE_VERSION;
+  image.width = static_cast<png_uint_32>(width);
+  image.height = static_cast<png_uint_32>(height);
+  image.format = PNG_FORMAT_RGB;
+  // To a temporary beside the target, renamed when complete: never a
+  // half-written image.
+  const std::string tmp = path + ".tmp";
+  const bool ok = png_image_write_to_file(&image, tmp.c_str(), 0, rgb.data(), 0, nullptr) != 0;
+  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write " + path);
   }
-  if (!ok) throw std::runtime_error("cannot write " + path);
 }
 
 }  // namespace vrpc::perception
