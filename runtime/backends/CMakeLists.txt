@@ -4,8 +4,10 @@
 # with OpenGL headers) and the detector's data set generator.
 find_package(yaml-cpp REQUIRED)
 find_package(mujoco REQUIRED)
+# OSMesa is loaded at run time by mujoco_camera.cc (dlopen, when a camera is
+# made), not linked: only checked for here.
 find_library(OSMESA_LIBRARY OSMesa REQUIRED)
 vrpc_module(vrpc_backends vrpc_world vrpc_perception vrpc_control vrpc_model yaml-cpp mujoco::mujoco
-            ${OSMESA_LIBRARY})
+            ${CMAKE_DL_LIBS})
 target_compile_definitions(
   vrpc_backends PRIVATE VRPC_DETECTOR_MODEL_DIR="${PROJECT_SOURCE_DIR}/runtime/perception/models")

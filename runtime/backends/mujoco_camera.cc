@@ -1,14 +1,48 @@
 #include "runtime/backends/mujoco_camera.h"
 
 #include <GL/osmesa.h>
+#include <dlfcn.h>
 #include <mujoco/mujoco.h>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace vrpc::backends {
+
+namespace {
+
+/// The OSMesa functions we call, from libOSMesa loaded when the first camera
+/// is made: linked into vrpc, OSMesa (and the LLVM it brings) cost every
+/// command ~0.1 s of start-up. Loaded RTLD_GLOBAL, so that MuJoCo finds the
+/// GL functions as when it was linked.
+struct OsMesa {
+  decltype(&OSMesaCreateContextExt) create_context_ext = nullptr;
+  decltype(&OSMesaMakeCurrent) make_current = nullptr;
+  decltype(&OSMesaDestroyContext) destroy_context = nullptr;
+};
+
+const OsMesa& osmesa() {
+  static const OsMesa api = [] {
+    const char* lib = "libOSMesa.so.8";
+    void* h = dlopen(lib, RTLD_NOW | RTLD_GLOBAL);
+    if (!h) throw std::runtime_error(std::string("OSMesa: cannot load ") + lib + ": " + dlerror());
+    OsMesa a;
+    auto get = [&](const char* name, auto& fn) {
+      fn = reinterpret_cast<std::remove_reference_t<decltype(fn)>>(dlsym(h, name));
+      if (!fn) throw std::runtime_error(std::string("OSMesa: ") + lib + " has no " + name);
+    };
+    get("OSMesaCreateContextExt", a.create_context_ext);
+    get("OSMesaMakeCurrent", a.make_current);
+    get("OSMesaDestroyContext", a.destroy_context);
+    return a;
+  }();
+  return api;
+}
+
+}  // namespace
 
 /// The OSMesa context and MuJoCo's rendering state.
 struct MujocoCamera::Gl {
@@ -20,7 +54,7 @@ struct MujocoCamera::Gl {
   mjrContext render;
 
   void make_current() {
-    if (!OSMesaMakeCurrent(context, window.data(), GL_UNSIGNED_BYTE, 16, 16))
+    if (!osmesa().make_current(context, window.data(), GL_UNSIGNED_BYTE, 16, 16))
       throw std::runtime_error("OSMesa: cannot make the rendering context current");
   }
 };
@@ -39,7 +73,7 @@ MujocoCamera::MujocoCamera(const mjModel_* model, const perception::CameraIntrin
                              " does not fit the model's offscreen buffer " +
                              std::to_string(m->vis.global.offwidth) + "x" +
                              std::to_string(m->vis.global.offheight));
-  gl_->context = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  gl_->context = osmesa().create_context_ext(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!gl_->context) throw std::runtime_error("OSMesa: cannot create a rendering context");
   gl_->window.assign(16 * 16 * 4, 0);
   gl_->make_current();
@@ -61,7 +95,7 @@ MujocoCamera::~MujocoCamera() {
     gl_->make_current();
     mjr_freeContext(&gl_->render);
     mjv_freeScene(&gl_->scene);
-    OSMesaDestroyContext(gl_->context);
+    osmesa().destroy_context(gl_->context);
   }
 }
 
