@@ -246,6 +246,25 @@ class StringIds {
   std::pmr::vector<std::uint32_t> start_;  // string i is data_[start_[i], start_[i+1])
 };
 
+/// The partition Moore's refinement starts from: the useful accepting
+/// states in one class, the useful rejecting ones in another (numbered in
+/// order of first appearance); cls[p] = 0 for the others. Returns the number
+/// of classes.
+template <class Classes>
+std::size_t initial_classes(const std::pmr::vector<char>& acc, const std::pmr::vector<char>& useful,
+                            Classes& cls) {
+  cls.assign(acc.size(), 0);
+  std::size_t num = 0;
+  int first_acc = -1, first_rej = -1;
+  for (StateId p = 0; p < acc.size(); ++p) {
+    if (!useful[p]) continue;
+    int& slot = acc[p] ? first_acc : first_rej;
+    if (slot < 0) slot = static_cast<int>(num++);
+    cls[p] = static_cast<typename Classes::value_type>(slot);
+  }
+  return num;
+}
+
 /// Moore's partition of the useful states of a weak DBA: the classes in
 /// cls[p] (0 .. the returned count - 1, in order of first appearance),
 /// refined from {accepting, rejecting} by `signature(p, cls, sig)` (which
@@ -257,17 +276,7 @@ std::size_t moore(const std::pmr::vector<char>& acc, const std::pmr::vector<char
                   std::size_t sig_size, std::size_t max_classes, Signature signature,
                   std::pmr::vector<std::uint32_t>& cls, std::pmr::memory_resource* mem) {
   const std::size_t n = acc.size();
-  cls.assign(n, 0);
-  std::size_t num = 0;
-  {
-    int first_acc = -1, first_rej = -1;
-    for (StateId p = 0; p < n; ++p) {
-      if (!useful[p]) continue;
-      int& slot = acc[p] ? first_acc : first_rej;
-      if (slot < 0) slot = static_cast<int>(num++);
-      cls[p] = static_cast<std::uint32_t>(slot);
-    }
-  }
+  std::size_t num = initial_classes(acc, useful, cls);
   std::pmr::vector<std::uint32_t> ncls(n, 0, mem), sig(sig_size, 0, mem);
   // On the heap (the signatures of one round take states x sig_size words),
   // reused from round to round.
@@ -514,17 +523,8 @@ std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states, WdbaBound
   }
   // ---- Moore minimization (signature refinement) ----
   const int base = bdd_num_ap_vars();
-  std::vector<std::size_t> cls(n, 0);
-  std::size_t num = 0;
-  {
-    int first_acc = -1, first_rej = -1;
-    for (StateId p = 0; p < n; ++p) {
-      if (!useful[p]) continue;
-      int& slot = acc[p] ? first_acc : first_rej;
-      if (slot < 0) slot = static_cast<int>(num++);
-      cls[p] = static_cast<std::size_t>(slot);
-    }
-  }
+  std::vector<std::size_t> cls;
+  std::size_t num = initial_classes(acc, useful, cls);
   for (;;) {
     int want = base + static_cast<int>(num) + 1;
     if (want > bdd_varnum()) bdd_extvarnum(std::max(want - bdd_varnum(), bdd_varnum() / 2 + 16));
