@@ -1,7 +1,6 @@
 #include "compiler/automata/wdba.h"
 
 #include <algorithm>
-#include <deque>
 #include <map>
 #include <memory_resource>
 #include <span>
@@ -451,21 +450,18 @@ std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states, WdbaBound
   std::vector<std::vector<StateId>> sets;
   Nba d;
   d.aps = a.aps;
-  std::deque<StateId> todo;
   auto get = [&](std::vector<StateId> s) -> StateId {
     auto [it, fresh] = id.emplace(s, 0);
     if (fresh) {
       it->second = d.add_state(false);
       sets.push_back(std::move(s));
-      todo.push_back(it->second);
     }
     return it->second;
   };
   d.initial = get({a.initial});
-  while (!todo.empty()) {
+  // Subsets expanded in order of discovery (breadth first).
+  for (StateId p = 0; p < sets.size(); ++p) {
     if (sets.size() > max_states) return std::nullopt;
-    StateId p = todo.front();
-    todo.pop_front();
     std::vector<const NbaEdge*> edges;
     for (StateId q : sets[p])
       for (const NbaEdge& e : a.out[q]) edges.push_back(&e);
@@ -570,20 +566,16 @@ bool intersection_empty(const Nba& a, const Nba& b) {
   p.num_sets = 2;
   std::map<std::pair<StateId, StateId>, StateId> id;
   std::vector<std::pair<StateId, StateId>> of;
-  std::deque<StateId> todo;
   auto get = [&](StateId x, StateId y) {
     auto [it, fresh] = id.emplace(std::make_pair(x, y), 0);
     if (fresh) {
       it->second = p.add_state();
       of.emplace_back(x, y);
-      todo.push_back(it->second);
     }
     return it->second;
   };
   p.initial = get(a.initial, b.initial);
-  while (!todo.empty()) {
-    StateId s = todo.front();
-    todo.pop_front();
+  for (StateId s = 0; s < of.size(); ++s) {
     auto [x, y] = of[s];
     Marks m = (a.accepting[x] ? 1 : 0) | (b.accepting[y] ? 2 : 0);
     for (const NbaEdge& ea : a.out[x])
