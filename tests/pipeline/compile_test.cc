@@ -1,11 +1,13 @@
 // Statistical tests of `vrpc compile` over fixed seeds: on the paper's maps
-#include <fstream>
 // and tasks, every returned lasso is collision-free (loop closure included)
 // and its word, recomputed here from the map, satisfies the task by LTL
 // semantics and is accepted by the bundle's NBA.
 #include "compiler/pipeline/compile.h"
 
 #include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
 
 #include "compiler/automata/hoa.h"
 #include "compiler/spec/parse.h"
@@ -76,7 +78,11 @@ TEST_P(CompileOnMaps, LassosAreCollisionFreeAndSatisfyTheTask) {
     EXPECT_FALSE(b.subgoals.empty());
     EXPECT_GT(b.lasso.cost, 0);
     // And the independent verifier accepts the bundle.
-    std::string path = std::string(VRPC_BINARY_DIR) + "/compile_test_bundle.json";
+    // One file per case: ctest runs the three cases in parallel processes, and
+    // a shared path let one case verify another's bundle against its own map.
+    std::string path = std::string(VRPC_BINARY_DIR) + "/compile_test_bundle_" +
+                       std::filesystem::path(c.spec).stem().string() + "_" +
+                       std::filesystem::path(c.map).stem().string() + ".json";
     bundle::write_bundle(path, b);
     verify::BundleCheck vc = verify::verify_bundle_file(path, src(c.spec), src(c.map));
     ASSERT_TRUE(vc.verdict) << render_to_string(vc.diags);
