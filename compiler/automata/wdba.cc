@@ -440,10 +440,262 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
   return std::optional<Nba>(std::move(r));
 }
 
+/// minimize_wdba for small automata: at most 64 states, guards over at most
+/// 6 variables (64 letters), at most 64 subsets and 64 (subset, state)
+/// pairs. The explicit path's construction with a subset, a set of letters
+/// and a set of subsets each in one machine word: the subset automaton as a
+/// table (subset, letter) -> subset, strongly connected components from
+/// transitive closures instead of Tarjan's algorithm, no allocation but the
+/// letters of the edges. The same subsets in the same order, the same
+/// colours, the same partition, hence the same automaton. Its reason is the
+/// size of its code: the first WDBA attempt of a process spends most of its
+/// time fetching code run for the first time (docs/BENCHMARKS.md). Returns
+/// nullopt when not applicable, else minimize_wdba's answer.
+std::optional<std::optional<Nba>> minimize_wdba_small(const Nba& a, std::size_t max_states,
+                                                      const WdbaBound& bound) {
+  constexpr unsigned kMax = 64;
+  constexpr std::uint8_t kNone = 0xFF;
+  const std::size_t nq = a.num_states();
+  if (nq > kMax) return std::nullopt;
+  Scratch scratch;
+  std::pmr::memory_resource* mem = scratch.get();
+  // The letters of every edge, state after state (edge j of q at efirst[q] + j).
+  std::pmr::vector<std::uint32_t> efirst(nq + 1, 0, mem);
+  std::pmr::vector<int> guards(mem);
+  for (StateId q = 0; q < nq; ++q) {
+    efirst[q + 1] = efirst[q] + static_cast<std::uint32_t>(a.out[q].size());
+    for (const NbaEdge& e : a.out[q]) guards.push_back(e.guard.id());
+  }
+  std::optional<LetterSpace> space = LetterSpace::of_roots(guards, mem);
+  if (!space || space->num_letters() > kMax) return std::nullopt;
+  const unsigned nl = space->num_letters();
+  std::pmr::vector<std::uint64_t> amask(mem);
+  amask.reserve(guards.size());
+  for (const auto& edges : a.out)
+    for (const NbaEdge& e : edges) amask.push_back(space->letters(e.guard)[0]);
+  auto bit = [](unsigned i) { return std::uint64_t{1} << i; };
+  auto low = [](std::uint64_t m) { return static_cast<unsigned>(__builtin_ctzll(m)); };
+  // The working arrays, in the scratch buffer (a frame of this size on the
+  // stack would reach pages it has never touched: two page faults).
+  struct Work {
+    std::uint64_t set[kMax];         // the subsets, in order of discovery
+    std::uint8_t delta[kMax][kMax];  // delta[p][l]: the subset after p on letter l, or kNone
+    std::uint64_t atoms[2][kMax];
+    std::uint64_t reach[kMax];  // subsets reachable in one step or more
+    std::uint64_t comp[kMax];   // the subsets of p's component
+    unsigned base[kMax + 1];
+    std::uint64_t preach[kMax];
+    int color[kMax];
+    unsigned rep[kMax];
+    std::uint64_t hash[kMax];
+    std::uint64_t by[kMax];
+  };
+  Work& w = *static_cast<Work*>(mem->allocate(sizeof(Work), alignof(Work)));
+  auto& set = w.set;
+  auto& delta = w.delta;
+  // ---- subset construction ----
+  unsigned n = 1;
+  set[0] = bit(a.initial);
+  for (unsigned p = 0; p < n; ++p) {
+    if (n > max_states) return std::optional<Nba>{};
+    // The atoms of the subset's guards in the explicit path's order: the
+    // union of the guards, split by each guard in edge order (a guard met
+    // again splits nothing).
+    auto& buf = w.atoms;
+    std::uint64_t* atoms = buf[0];
+    unsigned count = 0;
+    std::uint64_t any = 0;
+    for (std::uint64_t m = set[p]; m != 0; m &= m - 1)
+      for (std::uint32_t e = efirst[low(m)]; e < efirst[low(m) + 1]; ++e) any |= amask[e];
+    if (any != 0) atoms[count++] = any;
+    for (std::uint64_t m = set[p]; m != 0; m &= m - 1)
+      for (std::uint32_t e = efirst[low(m)]; e < efirst[low(m) + 1]; ++e) {
+        std::uint64_t* next = atoms == buf[0] ? buf[1] : buf[0];
+        unsigned k = 0;
+        for (unsigned i = 0; i < count; ++i) {
+          if (atoms[i] & amask[e]) next[k++] = atoms[i] & amask[e];
+          if (atoms[i] & ~amask[e]) next[k++] = atoms[i] & ~amask[e];
+        }
+        atoms = next;
+        count = k;
+      }
+    std::fill(delta[p], delta[p] + nl, kNone);
+    for (unsigned i = 0; i < count; ++i) {
+      std::uint64_t t = 0;
+      for (std::uint64_t m = set[p]; m != 0; m &= m - 1) {
+        const StateId q = low(m);
+        for (std::uint32_t j = 0; j < a.out[q].size(); ++j)
+          if (amask[efirst[q] + j] & atoms[i]) t |= bit(a.out[q][j].dst);
+      }
+      unsigned id = 0;
+      while (id < n && set[id] != t) ++id;
+      if (id == n) {
+        if (n == kMax) return std::nullopt;
+        set[n++] = t;
+      }
+      for (std::uint64_t l = atoms[i]; l != 0; l &= l - 1) delta[p][low(l)] = static_cast<std::uint8_t>(id);
+    }
+  }
+  // ---- components of the subset automaton ----
+  auto& reach = w.reach;
+  auto& comp = w.comp;
+  for (unsigned p = 0; p < n; ++p) {
+    reach[p] = 0;
+    for (unsigned l = 0; l < nl; ++l)
+      if (delta[p][l] != kNone) reach[p] |= bit(delta[p][l]);
+  }
+  for (unsigned k = 0; k < n; ++k)
+    for (unsigned p = 0; p < n; ++p)
+      if (reach[p] & bit(k)) reach[p] |= reach[k];
+  for (unsigned p = 0; p < n; ++p) {
+    comp[p] = bit(p);
+    for (std::uint64_t m = reach[p]; m != 0; m &= m - 1)
+      if (reach[low(m)] & bit(p)) comp[p] |= bit(low(m));
+  }
+  // ---- weak acceptance: a component is accepting when its product with a
+  // has a cycle through an accepting state of a. Product node (p, q) is
+  // number base[p] + (rank of q in set[p]).
+  auto& base = w.base;
+  base[0] = 0;
+  for (unsigned p = 0; p < n; ++p) base[p + 1] = base[p] + __builtin_popcountll(set[p]);
+  if (base[n] > kMax) return std::nullopt;
+  auto node = [&](unsigned p, StateId q) {
+    return base[p] + static_cast<unsigned>(__builtin_popcountll(set[p] & (bit(q) - 1)));
+  };
+  auto& preach = w.preach;
+  for (unsigned p = 0; p < n; ++p)
+    for (std::uint64_t m = set[p]; m != 0; m &= m - 1) {
+      const StateId q = low(m);
+      std::uint64_t r = 0;
+      for (std::uint32_t j = 0; j < a.out[q].size(); ++j)
+        for (std::uint64_t l = amask[efirst[q] + j]; l != 0; l &= l - 1) {
+          const unsigned d = delta[p][low(l)];
+          if (comp[p] & bit(d)) r |= bit(node(d, a.out[q][j].dst));
+        }
+      preach[node(p, q)] = r;
+    }
+  for (unsigned k = 0; k < base[n]; ++k)
+    for (unsigned i = 0; i < base[n]; ++i)
+      if (preach[i] & bit(k)) preach[i] |= preach[k];
+  std::uint64_t accepting = 0;  // the subsets of accepting components
+  for (unsigned p = 0; p < n; ++p)
+    for (std::uint64_t m = set[p]; m != 0; m &= m - 1)
+      if (a.accepting[low(m)] && (preach[node(p, low(m))] & bit(node(p, low(m)))))
+        accepting |= comp[p];
+  // ---- usefulness and colours (as weak_colors), successors first: along
+  // an edge between components, the subsets reachable from a subset or equal
+  // to it only decrease.
+  auto& color = w.color;
+  std::pmr::vector<char> acc(n, 0, mem), useful(n, 0, mem);
+  constexpr int kTop = 2 * kMax + 2;
+  std::uint64_t done = 0;
+  for (unsigned size = 1; size <= n; ++size)
+    for (unsigned p = 0; p < n; ++p) {
+      if ((done & bit(p)) || static_cast<unsigned>(__builtin_popcountll(reach[p] | bit(p))) != size)
+        continue;
+      const bool cycle = (reach[p] & bit(p)) != 0;
+      bool u = cycle && (accepting & bit(p));
+      int m = kTop;
+      for (std::uint64_t c = comp[p]; c != 0; c &= c - 1)
+        for (unsigned l = 0; l < nl; ++l) {
+          const unsigned d = delta[low(c)][l];
+          if (d != kNone && !(comp[p] & bit(d)) && useful[d]) {
+            u = true;
+            m = std::min(m, color[d]);
+          }
+        }
+      if (!u)
+        m = kTop;
+      else if (cycle)
+        m = (accepting & bit(p)) ? m - m % 2 : m - 1 + m % 2;
+      for (std::uint64_t c = comp[p]; c != 0; c &= c - 1) {
+        color[low(c)] = m;
+        useful[low(c)] = u;
+        acc[low(c)] = m % 2 == 0;
+      }
+      done |= comp[p];
+    }
+  if (!useful[0]) {
+    Nba empty;
+    empty.aps = a.aps;
+    empty.add_state(false);
+    if (!beats(bound, empty)) return std::optional<Nba>{};
+    return std::optional<Nba>(std::move(empty));
+  }
+  // ---- Moore minimization: per letter, the class of the successor ----
+  std::pmr::vector<std::uint8_t> cls(mem), ncls(n, 0, mem);
+  std::size_t num = initial_classes(acc, useful, cls);
+  auto& rep = w.rep;
+  auto& hash = w.hash;
+  auto same = [&](unsigned p, unsigned r) {
+    if (acc[p] != acc[r]) return false;
+    for (unsigned l = 0; l < nl; ++l) {
+      const unsigned dp = delta[p][l], dr = delta[r][l];
+      const int cp = dp != kNone && useful[dp] ? cls[dp] : -1;
+      const int cr = dr != kNone && useful[dr] ? cls[dr] : -1;
+      if (cp != cr) return false;
+    }
+    return true;
+  };
+  for (;;) {
+    unsigned nnum = 0;
+    for (unsigned p = 0; p < n; ++p) {
+      if (!useful[p]) continue;
+      std::uint64_t h = acc[p] ? 0x9E3779B97F4A7C15ull : 0;
+      for (unsigned l = 0; l < nl; ++l) {
+        const unsigned d = delta[p][l];
+        h = (h ^ (d != kNone && useful[d] ? cls[d] : 0xFFu)) * 0x100000001B3ull;
+      }
+      hash[p] = h;
+      unsigned c = 0;
+      while (c < nnum && !(hash[rep[c]] == h && same(p, rep[c]))) ++c;
+      if (c == nnum) {
+        if (nnum == bound.states) return std::optional<Nba>{};  // refinement only splits
+        rep[nnum++] = p;
+      }
+      ncls[p] = static_cast<std::uint8_t>(c);
+    }
+    const bool stable = nnum == num;
+    cls.swap(ncls);
+    num = nnum;
+    if (stable) break;
+  }
+  // The quotient: class c from its first subset rep[c], one edge per
+  // successor subset (in subset order) with the letters leading to it.
+  auto row = [&](unsigned p, std::uint64_t* by) {
+    std::fill(by, by + n, 0);
+    for (unsigned l = 0; l < nl; ++l)
+      if (delta[p][l] != kNone && useful[delta[p][l]]) by[delta[p][l]] |= bit(l);
+  };
+  auto& by = w.by;
+  if (num == bound.states) {
+    std::size_t edges = 0;
+    for (unsigned c = 0; c < num; ++c) {
+      row(rep[c], by);
+      std::uint64_t classes = 0;
+      for (unsigned d = 0; d < n; ++d)
+        if (by[d] != 0) classes |= bit(cls[d]);
+      edges += static_cast<std::size_t>(__builtin_popcountll(classes));
+    }
+    if (edges >= bound.edges) return std::optional<Nba>{};
+  }
+  Nba r;
+  r.aps = a.aps;
+  for (unsigned c = 0; c < num; ++c) r.add_state(acc[rep[c]]);
+  r.initial = cls[0];
+  for (unsigned c = 0; c < num; ++c) {
+    row(rep[c], by);
+    for (unsigned d = 0; d < n; ++d)
+      if (by[d] != 0) r.add_edge(c, cls[d], space->to_bdd(LetterSet{by[d], 0, 0, 0}));
+  }
+  return std::optional<Nba>(std::move(r));
+}
+
 }  // namespace
 
 std::optional<Nba> minimize_wdba(const Nba& a, std::size_t max_states, WdbaBound smaller_than) {
   ensure_bdd_init();
+  if (auto r = minimize_wdba_small(a, max_states, smaller_than)) return std::move(*r);
   if (auto r = minimize_wdba_explicit(a, max_states, smaller_than)) return std::move(*r);
   // ---- subset construction ----
   std::map<std::vector<StateId>, StateId> id;

@@ -1,5 +1,6 @@
 // Explicit letter sets, and the explicit paths of direct simulation and WDBA
-// minimization (guards over at most 8 variables) against their BDD paths.
+// minimization (guards over at most 8 variables; for WDBAs also machine
+// words, up to 6) against their BDD paths.
 #include "compiler/automata/letter_set.h"
 
 #include <gtest/gtest.h>
@@ -46,10 +47,12 @@ TEST(LetterSpace, RefusesMoreThanEightVariables) {
   EXPECT_FALSE(LetterSpace::of({cube & ap("ls_v8")}));
 }
 
-/// A random TGBA over p, q, r with `n` states, one more copying one of
-/// them, and two sets.
-Tgba random_tgba(std::mt19937& rng, int n) {
-  bdd lits[] = {ap("ls_p"), ap("ls_q"), ap("ls_r")};
+/// A random TGBA over p, q, r (and s, t, u when `props` is 6) with `n`
+/// states, one more copying one of them, and two sets.
+Tgba random_tgba(std::mt19937& rng, int n, int props = 3) {
+  std::vector<bdd> lits;
+  for (const char* name : {"ls_p", "ls_q", "ls_r", "ls_s", "ls_t", "ls_u"})
+    if (static_cast<int>(lits.size()) < props) lits.push_back(ap(name));
   auto guard = [&] {
     bdd g = bddtrue;
     for (const bdd& l : lits) {
@@ -114,35 +117,61 @@ TEST(ExplicitPaths, SimulationsMatchBddPath) {
   EXPECT_GT(merged, 20);
 }
 
-TEST(ExplicitPaths, WdbaMatchesBddPath) {
+/// Whether two results of minimize_wdba are the same automaton.
+void expect_same_wdba(const std::optional<Nba>& x, const std::optional<Nba>& y, int round) {
+  ASSERT_EQ(x.has_value(), y.has_value()) << "round " << round;
+  if (!x) return;
+  ASSERT_EQ(x->num_states(), y->num_states()) << "round " << round;
+  EXPECT_EQ(x->initial, y->initial) << "round " << round;
+  EXPECT_EQ(x->accepting, y->accepting) << "round " << round;
+  for (StateId s = 0; s < x->num_states(); ++s) {
+    ASSERT_EQ(x->out[s].size(), y->out[s].size()) << "round " << round;
+    for (std::size_t i = 0; i < x->out[s].size(); ++i) {
+      EXPECT_EQ(x->out[s][i].dst, y->out[s][i].dst) << "round " << round;
+      EXPECT_TRUE(x->out[s][i].guard == y->out[s][i].guard) << "round " << round;
+    }
+  }
+}
+
+// minimize_wdba has three paths: machine words for automata of at most 64
+// states over at most 6 variables (and at most 64 subsets), explicit letter
+// sets up to 8 variables, BDDs beyond. The same automaton goes through each:
+// as it is (the word path), with 64 more states, unreachable (the explicit
+// path), and with a state looping on a guard over nine more variables (the
+// BDD path); the answers must be the same automaton, or all none.
+TEST(ExplicitPaths, WdbaPathsAgree) {
   ensure_bdd_init();
   std::mt19937 rng(11);
-  int compared = 0;
-  for (int round = 0; round < 200; ++round) {
-    Tgba t = random_tgba(rng, 2 + round % 6);
+  int compared = 0, six = 0;
+  for (int round = 0; round < 300; ++round) {
+    const int props = round % 3 == 2 ? 6 : 3;
+    Tgba t = random_tgba(rng, 2 + round % 9, props);
     t.num_sets = 1;
     for (auto& edges : t.out)
       for (TgbaEdge& e : edges) e.acc &= 1;
     Nba b = nba_of_state_based_tgba(t);
     for (StateId s = 0; s < b.num_states(); ++s) b.accepting[s] = rng() % 2 == 0;
+    Nba padded = b;
+    while (padded.num_states() <= 64) padded.add_state(false);
     Nba wide = nba_of_state_based_tgba(with_wide_state(t));
     for (StateId s = 0; s < b.num_states(); ++s) wide.accepting[s] = b.accepting[s];
-    auto fast = minimize_wdba(b, 64), slow = minimize_wdba(wide, 64);
-    ASSERT_EQ(fast.has_value(), slow.has_value()) << "round " << round;
-    if (!fast) continue;
-    ++compared;
-    ASSERT_EQ(fast->num_states(), slow->num_states()) << "round " << round;
-    EXPECT_EQ(fast->initial, slow->initial);
-    EXPECT_EQ(fast->accepting, slow->accepting);
-    for (StateId s = 0; s < fast->num_states(); ++s) {
-      ASSERT_EQ(fast->out[s].size(), slow->out[s].size()) << "round " << round;
-      for (std::size_t i = 0; i < fast->out[s].size(); ++i) {
-        EXPECT_EQ(fast->out[s][i].dst, slow->out[s][i].dst);
-        EXPECT_TRUE(fast->out[s][i].guard == slow->out[s][i].guard);
-      }
+    // A bound on the subsets low enough to be reached sometimes.
+    const std::size_t max_states = round % 5 == 4 ? 4 : 64;
+    auto words = minimize_wdba(b, max_states), letters = minimize_wdba(padded, max_states),
+         bdds = minimize_wdba(wide, max_states);
+    expect_same_wdba(words, letters, round);
+    expect_same_wdba(words, bdds, round);
+    // And against a bound: the automaton itself must be beaten.
+    const WdbaBound bound{b.num_states(), b.num_edges()};
+    expect_same_wdba(minimize_wdba(b, 64, bound), minimize_wdba(padded, 64, bound), round);
+    expect_same_wdba(minimize_wdba(b, 64, bound), minimize_wdba(wide, 64, bound), round);
+    if (words) {
+      ++compared;
+      six += props == 6;
     }
   }
-  EXPECT_GT(compared, 150);
+  EXPECT_GT(compared, 200);
+  EXPECT_GT(six, 60);
 }
 
 }  // namespace
