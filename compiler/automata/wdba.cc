@@ -445,12 +445,13 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
 /// pairs. The explicit path's construction with a subset, a set of letters
 /// and a set of subsets each in one machine word: the subset automaton as a
 /// table (subset, letter) -> subset, strongly connected components from
-/// transitive closures instead of Tarjan's algorithm, no allocation but the
-/// letters of the edges. The same subsets in the same order, the same
-/// colours, the same partition, hence the same automaton. Its reason is the
-/// size of its code: the first WDBA attempt of a process spends most of its
-/// time fetching code run for the first time (docs/BENCHMARKS.md). Returns
-/// nullopt when not applicable, else minimize_wdba's answer.
+/// transitive closures instead of Tarjan's algorithm, every array in the
+/// scratch buffer. The same subsets in the same order, the same colours, the
+/// same partition, hence the same automaton. Its reason is the cost of the
+/// first WDBA attempt of a process, which is that of the code and memory it
+/// touches for the first time: about a sixth of the explicit path's new code
+/// lines, and no page fault (docs/BENCHMARKS.md). Returns nullopt when not
+/// applicable, else minimize_wdba's answer.
 std::optional<std::optional<Nba>> minimize_wdba_small(const Nba& a, std::size_t max_states,
                                                       const WdbaBound& bound) {
   constexpr unsigned kMax = 64;
@@ -533,7 +534,8 @@ std::optional<std::optional<Nba>> minimize_wdba_small(const Nba& a, std::size_t 
         if (n == kMax) return std::nullopt;
         set[n++] = t;
       }
-      for (std::uint64_t l = atoms[i]; l != 0; l &= l - 1) delta[p][low(l)] = static_cast<std::uint8_t>(id);
+      for (std::uint64_t l = atoms[i]; l != 0; l &= l - 1)
+        delta[p][low(l)] = static_cast<std::uint8_t>(id);
     }
   }
   // ---- components of the subset automaton ----
