@@ -12,7 +12,7 @@ PACKAGES=(
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # planner / world / runtime / locomotion / vision (ARCHITECTURE.md)
-  libeigen3-dev libompl-dev libcgal-dev libfcl-dev libopencv-dev libpng-dev libpcl-dev
+  libeigen3-dev libompl-dev libcgal-dev libfcl-dev libopencv-dev libpng-dev libpcl-dev libqhull-dev
   coinor-libipopt-dev liburdfdom-dev libmujoco-dev libosmesa6-dev libegl-dev libnanoflann-dev darknet
   # report browser test (headless Chromium driven by Playwright, tests/report/browser/)
   chromium nodejs

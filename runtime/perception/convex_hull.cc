@@ -3,6 +3,10 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/surface/convex_hull.h>
+// PCL's ConvexHull (a wrapper of qhull) instantiated here from its template
+// rather than taken from libpcl_surface, which would bring 17 VTK libraries
+// into every vrpc process (~30 ms of start-up) for this one class.
+#include <pcl/surface/impl/convex_hull.hpp>
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
