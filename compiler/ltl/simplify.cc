@@ -27,9 +27,15 @@ struct Memo {
 /// The SimplifyOptions of the running simplify() call.
 thread_local bool t_merge_under_f = true;
 
+/// The memo of the running options; each made on its first use (the one
+/// without merge_under_f rarely is: 80 KB, 20 page faults, not to pay for).
 Memo& memo() {
-  thread_local Memo m[2];
-  return m[t_merge_under_f ? 1 : 0];
+  if (t_merge_under_f) {
+    thread_local Memo merging;
+    return merging;
+  }
+  thread_local Memo other;
+  return other;
 }
 
 F nnf_rec(F f, bool negated);
