@@ -225,30 +225,41 @@ BundleRead parse_bundle(std::shared_ptr<const SourceFile> src) {
       g.phase = rd.str(o, p, "phase");
       g.from = rd.integer(o, p, "from");
       g.to = rd.integer(o, p, "to");
-      if (auto* es = rd.array(o, p, "edges"))
-        for (const auto& e : *es)
+      if (auto* es = rd.array(o, p, "edges")) {
+        for (const auto& e : *es) {
           if (e.is_array() && e.size() == 2 && e[0].is_number_integer() && e[1].is_number_integer())
             g.edges.emplace_back(e[0].get<int>(), e[1].get<int>());
           else
             rd.fail(p + ".edges", "must hold [from, to] pairs of integers");
+        }
+      }
       g.guard = rd.str(o, p, "guard");
       if (auto* ts = rd.array(o, p, "targets"))
         for (std::size_t k = 0; k < ts->size(); ++k) {
           std::string tp = p + ".targets[" + std::to_string(k) + "]";
           const ordered_json& t = (*ts)[k];
-          Target tg{rd.str(t, tp, "kind"), rd.str(t, tp, "name"), rd.str(t, tp, "class", false), {}};
+          Target tg{
+              rd.str(t, tp, "kind"), rd.str(t, tp, "name"), rd.str(t, tp, "class", false), {}};
           if (t.contains("position")) tg.position = rd.xy(t["position"], tp + ".position");
           g.targets.push_back(tg);
         }
-      if (auto* av = rd.array(o, p, "avoid"))
-        for (const auto& a : *av)
-          if (a.is_string()) g.avoid.push_back(a.get<std::string>());
-          else rd.fail(p + ".avoid", "must hold strings");
+      if (auto* av = rd.array(o, p, "avoid")) {
+        for (const auto& a : *av) {
+          if (a.is_string())
+            g.avoid.push_back(a.get<std::string>());
+          else
+            rd.fail(p + ".avoid", "must hold strings");
+        }
+      }
       g.must_fire_immediately = rd.boolean(o, p, "must_fire_immediately");
-      if (o.contains("start")) g.start = rd.xy(o["start"], p + ".start");
-      else rd.fail(p + ".start", "is missing");
-      if (o.contains("locate")) g.locate = rd.xy(o["locate"], p + ".locate");
-      else rd.fail(p + ".locate", "is missing");
+      if (o.contains("start"))
+        g.start = rd.xy(o["start"], p + ".start");
+      else
+        rd.fail(p + ".start", "is missing");
+      if (o.contains("locate"))
+        g.locate = rd.xy(o["locate"], p + ".locate");
+      else
+        rd.fail(p + ".locate", "is missing");
       if (auto* path = rd.array(o, p, "path"))
         for (std::size_t k = 0; k < path->size(); ++k)
           g.path.push_back(rd.xy((*path)[k], p + ".path[" + std::to_string(k) + "]"));
@@ -258,18 +269,30 @@ BundleRead parse_bundle(std::shared_ptr<const SourceFile> src) {
   if (auto* pl = rd.object(j, "", "planner")) {
     b.planner.name = rd.str(*pl, "planner", "name");
     b.planner.status = rd.str(*pl, "planner", "status");
-    if (auto* ps = rd.object(*pl, "planner", "params"))
-      for (auto it = ps->begin(); it != ps->end(); ++it)
-        if (it->is_number()) b.planner.params[it.key()] = it->get<double>();
-        else rd.fail("planner.params." + it.key(), "must be a number");
-    if (auto* st = rd.object(*pl, "planner", "stats"))
-      for (auto it = st->begin(); it != st->end(); ++it)
-        if (it->is_number()) b.planner.stats[it.key()] = it->get<double>();
-        else rd.fail("planner.stats." + it.key(), "must be a number");
-    if (auto* h = rd.array(*pl, "planner", "history"))
-      for (const auto& row : *h)
-        if (row.is_array() && row.size() == 3) b.planner.history.push_back(row.get<std::vector<double>>());
-        else rd.fail("planner.history", "must hold [iteration, seconds, cost] rows");
+    if (auto* ps = rd.object(*pl, "planner", "params")) {
+      for (auto it = ps->begin(); it != ps->end(); ++it) {
+        if (it->is_number())
+          b.planner.params[it.key()] = it->get<double>();
+        else
+          rd.fail("planner.params." + it.key(), "must be a number");
+      }
+    }
+    if (auto* st = rd.object(*pl, "planner", "stats")) {
+      for (auto it = st->begin(); it != st->end(); ++it) {
+        if (it->is_number())
+          b.planner.stats[it.key()] = it->get<double>();
+        else
+          rd.fail("planner.stats." + it.key(), "must be a number");
+      }
+    }
+    if (auto* h = rd.array(*pl, "planner", "history")) {
+      for (const auto& row : *h) {
+        if (row.is_array() && row.size() == 3)
+          b.planner.history.push_back(row.get<std::vector<double>>());
+        else
+          rd.fail("planner.history", "must hold [iteration, seconds, cost] rows");
+      }
+    }
   }
   if (!r.diags.has_errors()) r.bundle = std::move(b);
   return r;

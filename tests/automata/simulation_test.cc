@@ -121,7 +121,7 @@ TEST(Degeneralize, PerSccOrders) {
   t.add_state();
   t.add_edge(0, 0, a & !b, 0b1101);
   t.add_edge(0, 0, b & !a, 0b1110);
-  t.add_edge(0, 0, !a & !b, 0b1100);
+  t.add_edge(0, 0, (!a) & (!b), 0b1100);
   t.add_edge(0, 1, a & b, 0);
   t.add_edge(1, 1, c, 0b1011);
   t.add_edge(1, 1, !c, 0b0111);

@@ -150,7 +150,9 @@ TEST(Formula, PrintingDoesNotDependOnWhatWasPrintedBefore) {
     std::thread([&, i] { fresh[i] = to_string(fs[i]); }).join();
   for (std::size_t i = 0; i < fs.size(); ++i) {
     EXPECT_EQ(forward[i], backward[i]) << i;
-    if (i % 7 == 0) EXPECT_EQ(forward[i], fresh[i]) << i;
+    if (i % 7 == 0) {
+      EXPECT_EQ(forward[i], fresh[i]) << i;
+    }
   }
 }
 

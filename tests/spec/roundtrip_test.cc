@@ -134,9 +134,9 @@ TEST(RoundTrip, PromelaSpellingReparses) {
 
 TEST(RoundTrip, BareNamesMatchTheLexer) {
   // is_bare_ap_name (the printer) and the lexer agree on every name here.
-  for (const std::string& n : {"a",     "FA", "Fa",  "GF", "GFa", "GFA", "XRay", "Xray", "F",
-                               "G",     "X",  "FGX", "F_", "_F",  "U",   "aUb",  "xor",  "true",
-                               "false", "p0", "F0",  "X1", "V",   "W",   "M",    "R",    "Ftrue"}) {
+  for (const char* n : {"a",     "FA", "Fa",  "GF", "GFa", "GFA", "XRay", "Xray", "F",
+                        "G",     "X",  "FGX", "F_", "_F",  "U",   "aUb",  "xor",  "true",
+                        "false", "p0", "F0",  "X1", "V",   "W",   "M",    "R",    "Ftrue"}) {
     Formula ap = Formula::ap(n);
     std::string text = ltl::to_string(ap);
     EXPECT_EQ(reparse(text), ap) << n << " printed as " << text;
