@@ -143,9 +143,10 @@ TEST(ExplicitPaths, WdbaPathsAgree) {
   ensure_bdd_init();
   std::mt19937 rng(11);
   int compared = 0, six = 0;
-  for (int round = 0; round < 300; ++round) {
+  for (int round = 0; round < 500; ++round) {
     const int props = round % 3 == 2 ? 6 : 3;
-    Tgba t = random_tgba(rng, 2 + round % 9, props);
+    // Up to 11 states, then up to 31 (more subsets than the word path takes).
+    Tgba t = random_tgba(rng, round < 300 ? 2 + round % 9 : 12 + round % 20, props);
     t.num_sets = 1;
     for (auto& edges : t.out)
       for (TgbaEdge& e : edges) e.acc &= 1;
@@ -170,8 +171,8 @@ TEST(ExplicitPaths, WdbaPathsAgree) {
       six += props == 6;
     }
   }
-  EXPECT_GT(compared, 200);
-  EXPECT_GT(six, 60);
+  EXPECT_GT(compared, 300);
+  EXPECT_GT(six, 100);
 }
 
 }  // namespace
