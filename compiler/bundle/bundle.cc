@@ -269,22 +269,19 @@ BundleRead parse_bundle(std::shared_ptr<const SourceFile> src) {
   if (auto* pl = rd.object(j, "", "planner")) {
     b.planner.name = rd.str(*pl, "planner", "name");
     b.planner.status = rd.str(*pl, "planner", "status");
-    if (auto* ps = rd.object(*pl, "planner", "params")) {
-      for (auto it = ps->begin(); it != ps->end(); ++it) {
-        if (it->is_number())
-          b.planner.params[it.key()] = it->get<double>();
-        else
-          rd.fail("planner.params." + it.key(), "must be a number");
+    // planner.params and planner.stats: objects of numbers.
+    auto numbers = [&](const std::string& field, std::map<std::string, double>& into) {
+      if (auto* o = rd.object(*pl, "planner", field.c_str())) {
+        for (auto it = o->begin(); it != o->end(); ++it) {
+          if (it->is_number())
+            into[it.key()] = it->get<double>();
+          else
+            rd.fail("planner." + field + "." + it.key(), "must be a number");
+        }
       }
-    }
-    if (auto* st = rd.object(*pl, "planner", "stats")) {
-      for (auto it = st->begin(); it != st->end(); ++it) {
-        if (it->is_number())
-          b.planner.stats[it.key()] = it->get<double>();
-        else
-          rd.fail("planner.stats." + it.key(), "must be a number");
-      }
-    }
+    };
+    numbers("params", b.planner.params);
+    numbers("stats", b.planner.stats);
     if (auto* h = rd.array(*pl, "planner", "history")) {
       for (const auto& row : *h) {
         if (row.is_array() && row.size() == 3)

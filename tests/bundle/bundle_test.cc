@@ -68,6 +68,10 @@ TEST(Bundle, RejectsOtherFormatsVersionsAndBadFields) {
             std::string::npos);
   EXPECT_NE(with("\"locate\": [", "\"locat\": [").find("'subgoals[0].locate' is missing"),
             std::string::npos);
+  EXPECT_NE(with("\"seed\": 3.0", "\"seed\": \"three\"").find("planner.params.seed"),
+            std::string::npos);
+  EXPECT_NE(with("\"iterations\": 100.0", "\"iterations\": []").find("planner.stats.iterations"),
+            std::string::npos);
   std::string broken = render_to_string(read("{\n  \"format\": \n").diags);
   EXPECT_NE(broken.find("b.json:"), std::string::npos);
   EXPECT_NE(broken.find("not valid JSON"), std::string::npos);
