@@ -2,10 +2,11 @@
 
 #include <png.h>
 
-#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+
+#include "compiler/common/atomic_write.h"
 
 namespace vrpc::perception {
 
@@ -66,14 +67,18 @@ void write_png(const std::string& path, const std::vector<std::uint8_t>& rgb, in
   image.width = static_cast<png_uint_32>(width);
   image.height = static_cast<png_uint_32>(height);
   image.format = PNG_FORMAT_RGB;
-  // To a temporary beside the target, renamed when complete: never a
-  // half-written image.
-  const std::string tmp = path + ".tmp";
-  const bool ok = png_image_write_to_file(&image, tmp.c_str(), 0, rgb.data(), 0, nullptr) != 0;
-  if (!ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot write " + path);
+  // Encoded in memory (the first call gives the size), then written as
+  // every output file is: never a half-written image.
+  png_alloc_size_t size = 0;
+  std::string png;
+  if (png_image_write_to_memory(&image, nullptr, &size, 0, rgb.data(), 0, nullptr) != 0) {
+    png.resize(size);
+    if (png_image_write_to_memory(&image, png.data(), &size, 0, rgb.data(), 0, nullptr) == 0)
+      size = 0;
   }
+  if (size == 0) throw std::runtime_error("cannot encode " + path + " as PNG");
+  png.resize(size);
+  write_file_atomically(path, png);
 }
 
 }  // namespace vrpc::perception

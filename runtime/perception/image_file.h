@@ -22,8 +22,8 @@ struct RgbImage {
 /// path when it cannot be read.
 RgbImage read_rgb_image(const std::string& path);
 
-/// Writes `rgb` (width × height × 3) to `path` as PNG (through a temporary
-/// renamed when complete). Throws
+/// Writes `rgb` (width × height × 3) to `path` as PNG (with
+/// write_file_atomically). Throws
 /// std::invalid_argument for a buffer of the wrong size and
 /// std::runtime_error naming the path when it cannot be written.
 void write_png(const std::string& path, const std::vector<std::uint8_t>& rgb, int width,

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -31,12 +32,13 @@ TEST(ImageFile, PngRoundTripIsExact) {
     const auto rgb = noise(w, h, static_cast<unsigned>(w * 100 + h));
     const fs::path p = d / ("i" + std::to_string(w) + ".png");
     write_png(p.string(), rgb, w, h);
-    EXPECT_FALSE(fs::exists(p.string() + ".tmp"));
     const RgbImage img = read_rgb_image(p.string());
     EXPECT_EQ(img.width, w);
     EXPECT_EQ(img.height, h);
     EXPECT_EQ(img.rgb, rgb);
   }
+  // The three images and nothing else (no temporary left behind).
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 3);
 }
 
 TEST(ImageFile, ReadsBinaryPpmWithComments) {
