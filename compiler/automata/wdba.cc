@@ -296,6 +296,32 @@ std::size_t moore(const std::pmr::vector<char>& acc, const std::pmr::vector<char
   }
 }
 
+/// The letters of the edges of `a`, in `mem`: the letter space of its guards
+/// (none when they depend on more than LetterSpace::kMaxVars variables),
+/// where the edges of each state start (edge j of q is number first[q] + j),
+/// and the letters of each edge.
+struct EdgeLetters {
+  std::pmr::vector<std::uint32_t> first;
+  std::optional<LetterSpace> space;
+  std::pmr::vector<LetterSet> letters;
+};
+
+EdgeLetters edge_letters(const Nba& a, std::pmr::memory_resource* mem) {
+  EdgeLetters r{std::pmr::vector<std::uint32_t>(a.num_states() + 1, 0, mem), std::nullopt,
+                std::pmr::vector<LetterSet>(mem)};
+  std::pmr::vector<int> guards(mem);
+  for (StateId q = 0; q < a.num_states(); ++q) {
+    r.first[q + 1] = r.first[q] + static_cast<std::uint32_t>(a.out[q].size());
+    for (const NbaEdge& e : a.out[q]) guards.push_back(e.guard.id());
+  }
+  r.space = LetterSpace::of_roots(guards, mem);
+  if (!r.space) return r;
+  r.letters.reserve(guards.size());
+  for (const auto& edges : a.out)
+    for (const NbaEdge& e : edges) r.letters.push_back(r.space->letters(e.guard));
+  return r;
+}
+
 /// minimize_wdba on explicit letter sets, when the guards of `a` depend on
 /// at most LetterSpace::kMaxVars variables: the same subsets in the same
 /// order, the same atoms, the same partition, hence the same automaton,
@@ -305,20 +331,12 @@ std::optional<std::optional<Nba>> minimize_wdba_explicit(const Nba& a, std::size
                                                          const WdbaBound& bound) {
   Scratch scratch;
   std::pmr::memory_resource* mem = scratch.get();
-  // The letters of every edge, state after state (edge j of q at efirst[q] + j).
-  std::pmr::vector<std::uint32_t> efirst(a.num_states() + 1, 0, mem);
-  std::pmr::vector<int> guards(mem);
-  for (StateId q = 0; q < a.num_states(); ++q) {
-    efirst[q + 1] = efirst[q] + static_cast<std::uint32_t>(a.out[q].size());
-    for (const NbaEdge& e : a.out[q]) guards.push_back(e.guard.id());
-  }
-  std::optional<LetterSpace> space = LetterSpace::of_roots(guards, mem);
-  if (!space) return std::nullopt;
+  EdgeLetters el = edge_letters(a, mem);
+  if (!el.space) return std::nullopt;
+  std::optional<LetterSpace>& space = el.space;
+  const std::pmr::vector<std::uint32_t>& efirst = el.first;
+  const std::pmr::vector<LetterSet>& amask = el.letters;
   const unsigned words = space->words();
-  std::pmr::vector<LetterSet> amask(mem);
-  amask.reserve(guards.size());
-  for (const auto& edges : a.out)
-    for (const NbaEdge& e : edges) amask.push_back(space->letters(e.guard));
   // ---- subset construction ----
   // Subsets as bit sets of `sw` 32-bit words, numbered in order of
   // discovery, which is also the (breadth-first) order of their expansion.
@@ -460,20 +478,14 @@ std::optional<std::optional<Nba>> minimize_wdba_small(const Nba& a, std::size_t 
   if (nq > kMax) return std::nullopt;
   Scratch scratch;
   std::pmr::memory_resource* mem = scratch.get();
-  // The letters of every edge, state after state (edge j of q at efirst[q] + j).
-  std::pmr::vector<std::uint32_t> efirst(nq + 1, 0, mem);
-  std::pmr::vector<int> guards(mem);
-  for (StateId q = 0; q < nq; ++q) {
-    efirst[q + 1] = efirst[q] + static_cast<std::uint32_t>(a.out[q].size());
-    for (const NbaEdge& e : a.out[q]) guards.push_back(e.guard.id());
-  }
-  std::optional<LetterSpace> space = LetterSpace::of_roots(guards, mem);
-  if (!space || space->num_letters() > kMax) return std::nullopt;
+  EdgeLetters el = edge_letters(a, mem);
+  if (!el.space || el.space->num_letters() > kMax) return std::nullopt;
+  std::optional<LetterSpace>& space = el.space;
+  const std::pmr::vector<std::uint32_t>& efirst = el.first;
   const unsigned nl = space->num_letters();
-  std::pmr::vector<std::uint64_t> amask(mem);
-  amask.reserve(guards.size());
-  for (const auto& edges : a.out)
-    for (const NbaEdge& e : edges) amask.push_back(space->letters(e.guard)[0]);
+  std::pmr::vector<std::uint64_t> amask(mem);  // the letters of each edge: one word
+  amask.reserve(el.letters.size());
+  for (const LetterSet& l : el.letters) amask.push_back(l[0]);
   auto bit = [](unsigned i) { return std::uint64_t{1} << i; };
   auto low = [](std::uint64_t m) { return static_cast<unsigned>(__builtin_ctzll(m)); };
   // The working arrays, in the scratch buffer (a frame of this size on the
