@@ -90,10 +90,16 @@ int run_sim(SimCliOptions& o, const GlobalOptions& g) {
 
   std::map<std::string, int> outcomes;
   std::vector<double> times, lengths, ratios, perception;
-  int completed = 0, feasible = 0, completed_feasible = 0;
+  int completed = 0, feasible = 0, completed_feasible = 0, completed_infeasible = 0;
+  int violated_motion = 0, violated_world = 0;
+  long shield = 0;
   for (const executive::SimRun& r : runs) {
     bool ok = r.outcome.kind == executive::OutcomeKind::kCompleted;
-    if (std::isfinite(r.oracle_length)) ++feasible, completed_feasible += ok;
+    if (r.oracle_feasible) ++feasible, completed_feasible += ok;
+    else completed_infeasible += ok;
+    if (r.outcome.kind == executive::OutcomeKind::kViolated)
+      ++(r.outcome.caused_by_world ? violated_world : violated_motion);
+    shield += r.outcome.shield_interventions;
     ++outcomes[executive::to_string(r.outcome.kind)];
     perception.push_back(r.perception_ms);
     if (r.outcome.kind != executive::OutcomeKind::kCompleted) continue;
@@ -113,7 +119,13 @@ int run_sim(SimCliOptions& o, const GlobalOptions& g) {
   std::cout << "  success rate     " << 100.0 * completed / std::max(1, o.runs) << " % ("
             << completed << "/" << o.runs << ")\n";
   std::cout << "  feasible worlds  " << feasible << "/" << o.runs
-            << " (the oracle has a way); completed among them: " << completed_feasible << '\n';
+            << " (the oracle has a way that never breaks the task); completed among them: "
+            << completed_feasible << '\n';
+  if (completed_infeasible)
+    std::cout << "  oracle defect    " << completed_infeasible
+              << " run(s) completed where the oracle found no way\n";
+  std::cout << "  violated         " << violated_motion << " by the robot's motion, " << violated_world
+            << " by the world; shield interventions " << shield << '\n';
   std::cout << "  outcomes        ";
   for (const auto& [k, n] : outcomes) std::cout << ' ' << k << ' ' << n;
   std::cout << '\n';
@@ -122,18 +134,20 @@ int run_sim(SimCliOptions& o, const GlobalOptions& g) {
   std::cout << "  path (m)         median " << median(lengths) << ", mean " << mean(lengths)
             << '\n';
   std::cout << "  path / oracle    median " << median(ratios) << ", mean " << mean(ratios)
-            << "   (oracle: NBA path over the true instances)\n";
+            << "   (oracle: the product of the NBA with the true world)\n";
   std::cout << "  perception (ms)  mean per frame " << mean(perception) << '\n';
   if (!o.csv.empty()) {
     std::ostringstream csv;
-    csv << "run,outcome,time_s,path_m,oracle_m,ratio,rebinds,accepting_visits,reason\n";
+    csv << "run,outcome,time_s,path_m,oracle_feasible,oracle_m,ratio,rebinds,accepting_visits,"
+           "shield,reason\n";
     for (const executive::SimRun& r : runs) {
       std::string reason = r.outcome.reason;
       std::replace(reason.begin(), reason.end(), '"', '\'');
       csv << r.index << ',' << executive::to_string(r.outcome.kind) << ',' << r.outcome.time << ','
-          << r.outcome.path_length << ',' << r.oracle_length << ','
-          << (r.oracle_length > 0 ? r.outcome.path_length / r.oracle_length : NAN) << ','
-          << r.outcome.rebinds << ',' << r.outcome.accepting_visits << ",\"" << reason << "\"\n";
+          << r.outcome.path_length << ',' << (r.oracle_feasible ? 1 : 0) << ',' << r.oracle_length
+          << ',' << (r.oracle_length > 0 ? r.outcome.path_length / r.oracle_length : NAN) << ','
+          << r.outcome.rebinds << ',' << r.outcome.accepting_visits << ','
+          << r.outcome.shield_interventions << ",\"" << reason << "\"\n";
     }
     if (!write_output(o.csv, csv.str())) return kError;
   }

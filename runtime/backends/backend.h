@@ -37,6 +37,14 @@ struct TrueInstance {
   bool moving = false;       ///< walking a route right now
 };
 
+/// How far the robot may get from where it is before it can be stopped:
+/// what the executive's shield bounds its motion with.
+struct MotionEnvelope {
+  double max_speed = 1.0;  ///< m/s, planar speed the base can reach
+  double brake = 1.5;      ///< m/s², the deceleration it can count on when commanded to stop
+  double margin = 0.02;    ///< m, how far the footprint centre may stray from the commanded motion
+};
+
 /// A robot the executive can drive.
 class Backend {
  public:
@@ -58,6 +66,8 @@ class Backend {
   /// A camera frame at the current time, or nothing when the camera has no
   /// new frame yet (it runs at its own rate).
   virtual std::optional<perception::Frame> capture() = 0;
+  /// The motion envelope of the base (speeds, braking, tracking error).
+  virtual MotionEnvelope envelope() const { return {}; }
   /// The true world now (empty on hardware).
   virtual std::vector<TrueInstance> truth() const { return {}; }
 };

@@ -61,6 +61,11 @@ class KinematicBackend : public Backend {
   std::optional<perception::Frame> capture() override;
   /// Every scenario instance now (absent ones with present = false).
   std::vector<TrueInstance> truth() const override;
+  /// The scenario's speed and acceleration limits; the base follows its
+  /// command exactly otherwise (margin 1 cm).
+  MotionEnvelope envelope() const override {
+    return {scenario_.limits.max_speed, scenario_.limits.max_accel, 0.01};
+  }
 
   /// The base velocity now, in the robot frame (after limits).
   VelocityCommand velocity() const { return velocity_; }

@@ -73,6 +73,12 @@ class MujocoScenarioBackend : public Backend {
   /// simulated camera at the trunk's planar pose.
   std::optional<perception::Frame> capture() override;
   std::vector<TrueInstance> truth() const override { return sensors_.truth(time()); }
+  /// The scenario's speed limit, the command's rate limit as braking, and a
+  /// margin for the legged controller's tracking error (the trunk sways and
+  /// lags its command by up to about 0.1 m at the speeds missions use).
+  MotionEnvelope envelope() const override {
+    return {scenario_.limits.max_speed, accel_, 0.15};
+  }
 
   /// The MuJoCo robot.
   const MujocoBackend& legs() const { return *legs_; }

@@ -5,10 +5,15 @@
 #include <deque>
 #include <limits>
 #include <map>
+#include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 #include "runtime/control/gait_selector.h"
-#include "runtime/executive/router.h"
+#include "runtime/executive/label_field.h"
+#include "runtime/executive/nba_runs.h"
+#include "runtime/executive/product.h"
+#include "runtime/executive/shield.h"
 #include "runtime/perception/perception.h"
 
 namespace vrpc::executive {
@@ -59,8 +64,12 @@ struct Executive::Impl {
       : ex(ex),
         mission(ex.mission_),
         grid(mission.world()),
+        field(mission, grid),
+        product(mission, field, grid),
+        runs(mission),
         perception(config(), priors(mission, config())) {
     ex.knowledge_.person_classes = config().person_classes;
+    envelope = ex.backend_.envelope();
   }
 
   /// Perception's parameters for the executive: a person seen away from the
@@ -95,40 +104,39 @@ struct Executive::Impl {
   Executive& ex;
   const MissionModel& mission;
   NavGrid grid;
+  LabelField field;
+  Product product;
+  NbaRuns runs;
   perception::Perception perception;
+  backends::MotionEnvelope envelope;
 
   // NBA and plan.
-  State q = 0;
+  State q = 0;  // the committed run's state (one of runs.states())
   std::optional<Letter> letter;
   std::deque<PlanStep> plan;
   std::vector<PlanStep> suffix_template;
   std::size_t edge_k = 0;  // edges of plan.front() fired so far
   bool prefix_done = false;
+  int visits_seen = 0;  // accepting visits of the committed run counted so far
   Outcome out;
   std::optional<Outcome> finished;
 
   // Target bookkeeping for plan.front().
   double arrived_at = -1;  // time of arrival at the target, -1 when not there
   double spin_start = -1;  // exploration: time the look-around began
-  /// An instance refused for the current step: where, when, and whether because it was not
-  /// seen at its place (rather than because it could not be reached).
-  struct Rejection {
-    std::string id;
-    Point at;
-    double time = 0;
-    bool unseen = true;
-  };
-  /// Instances refused for the current step. One that moves away from where it was refused is
-  /// eligible again; so is one refused unseen and seen again since.
-  std::vector<Rejection> rejected;
-  /// Refusals of each instance since the NBA state last changed (they outlive re-routes, which
-  /// start new steps): after kMaxRejections an instance stays refused until the next transition.
+  /// Gate refusals of each instance since the NBA state last changed: after
+  /// kMaxRefusals an instance stays missing until the next transition (it is
+  /// seen, yet its label is never observed where it should be).
   std::map<std::string, int> refusals;
-  static constexpr int kMaxRejections = 3;
+  static constexpr int kMaxRefusals = 3;
+  int blocked_events = 0;  // `blocked` events since the last transition
 
   // Navigation.
-  std::vector<Point> path;
-  Point path_goal{kInf, kInf};
+  std::vector<Point> path;      // waypoints, the robot's position first
+  Point nav_goal{kInf, kInf};   // where the step's letter is expected to be read
+  bool nav_goal_deep = false;   // nav_goal is a place near the instance, past where the letter is first read
+  double nav_cost = kInf;       // metres of the current path (product search)
+  std::uint64_t path_version = ~std::uint64_t{0};  // field version the path was planned on
   double last_plan = -kInf;
   double best_goal_dist = kInf;
   double last_progress = 0;
@@ -138,6 +146,12 @@ struct Executive::Impl {
   double recover_until = -1;            // backing off until then
   int contacts_here = 0;                // contacts in a row near the same place
   Point last_contact{kInf, kInf};
+  std::uint64_t greedy_version = ~std::uint64_t{0};
+  double greedy_time = -kInf;
+
+  // The shield.
+  double last_shield_event = -kInf;
+  Point prev_pos;  // the robot's position at the previous control step
 
   // Gait selection (control::GaitSelector: the paper's rule with hysteresis).
   control::GaitSelector gait_selector;
@@ -159,7 +173,7 @@ struct Executive::Impl {
     json j = {{"kind", to_string(t.kind)}, {"at", xy(t.point)}};
     if (!t.id.empty()) j["id"] = t.id;
     if (!t.region.empty()) j["region"] = t.region;
-    if (t.prop >= 0) j["prop"] = mission.props()[t.prop].name;
+    if (t.prop >= 0) j["prop"] = mission.props()[static_cast<std::size_t>(t.prop)].name;
     return j;
   }
   json step_json(const PlanStep& s) const {
@@ -180,8 +194,39 @@ struct Executive::Impl {
     out.final_state = q;
     finished = out;
   }
+  /// The NBA states the runs are in, the committed one first.
+  std::vector<State> run_states() const {
+    std::vector<State> s{q};
+    for (State r : runs.states())
+      if (r != q) s.push_back(r);
+    return s;
+  }
+  Product::Start start_here(std::vector<State> states) const {
+    return Product::Start{std::move(states), pos(), letter.value_or(0)};
+  }
+  /// The knowledge changed: the field follows (the product refreshes lazily).
+  void sync_field() {
+    field.update(ex.knowledge_);
+    if (product.version() != field.version()) product.refresh();
+  }
 
   // ------------------------------------------------------------ the plan
+  /// The proposition of `mission` a bundle target stands for among the
+  /// positive literals of guard (a, b), or -1.
+  int target_prop(const bundle::Target& t, State a, State b) const {
+    const automata::CubeGuard* g = mission.guard(a, b);
+    for (std::size_t i = 0; i < mission.props().size(); ++i) {
+      const PropInfo& p = mission.props()[i];
+      bool match = t.kind == "region" ? p.is_region && p.region == t.name
+                                      : !p.is_region && p.object_class == t.object_class;
+      if (!match) continue;
+      if (!g) return static_cast<int>(i);
+      for (const automata::Cube& c : g->cubes)
+        if ((c.pos >> i) & 1) return static_cast<int>(i);
+    }
+    return -1;
+  }
+
   /// The steps of the bundle's subgoals.
   std::vector<PlanStep> bundle_steps(bool suffix) const {
     std::vector<PlanStep> steps;
@@ -191,9 +236,11 @@ struct Executive::Impl {
       s.from = sg.from;
       s.to = sg.to;
       for (auto [a, b] : sg.edges) s.edges.push_back({a, b});
+      if (s.edges.empty()) s.edges.push_back({s.from, s.from});  // hold: a visit by the self-loop
       s.suffix = suffix;
       s.subgoal = sg.index;
-      s.target.point = {sg.locate.x, sg.locate.y};
+      s.target.point = s.target.fire = {sg.locate.x, sg.locate.y};
+      auto [la, lb] = s.edges.back();
       for (const bundle::Target& t : sg.targets) {
         if (t.kind == "instance") {
           s.target.kind = StepTarget::Kind::kInstance;
@@ -204,22 +251,15 @@ struct Executive::Impl {
           s.target.region = t.name;
         } else if (t.kind == "explore") {
           s.target.kind = StepTarget::Kind::kExplore;
+        } else {
+          continue;
         }
-        // The positive proposition the target satisfies.
-        for (std::size_t i = 0; i < mission.props().size(); ++i) {
-          const PropInfo& p = mission.props()[i];
-          bool match = t.kind == "region" ? p.is_region && p.region == t.name
-                                          : !p.is_region && p.object_class == t.object_class;
-          if (match && sg.guard.find(p.name) != std::string::npos &&
-              sg.guard.find("!" + p.name) == std::string::npos) {
-            s.target.prop = static_cast<int>(i);
-            break;
-          }
-        }
+        s.target.prop = target_prop(t, la, lb);
         if (s.target.kind == StepTarget::Kind::kExplore && s.target.prop >= 0) {
-          auto regions = ex.knowledge_.unsearched_regions_for(s.target.prop);
-          for (const world::Region* r : regions)
-            if (mission.world().in_region(*r, s.target.point)) s.target.region = r->name;
+          for (const world::Region* r : field.search_regions(s.target.prop, s.target.fire))
+            s.target.region = r->name;
+          if (s.target.region.empty())
+            for (const world::Region* r : mission.world().regions_at(s.target.fire)) s.target.region = r->name;
         }
         break;  // one target per step (the first positive proposition)
       }
@@ -228,14 +268,19 @@ struct Executive::Impl {
     return steps;
   }
 
-  void start_step() {
+  void reset_navigation() {
     arrived_at = -1;
     spin_start = -1;
-    rejected.clear();
     path.clear();
+    nav_goal = {kInf, kInf};
+    nav_cost = kInf;
     best_goal_dist = kInf;
     last_progress = now();
     no_path_since = -1;
+  }
+
+  void start_step() {
+    reset_navigation();
     if (!plan.empty()) emit("step", step_json(plan.front()));
   }
 
@@ -251,66 +296,169 @@ struct Executive::Impl {
     start_step();
   }
 
-  /// Labels between places: the regions at the robot, no objects.
-  Letter travel_label() const { return ex.knowledge_.region_label(pos()); }
-
-  std::vector<Place> current_places() const {
-    std::vector<Place> places = places_from(mission, ex.knowledge_, grid, true);
-    // Instances refused for the current step are not places for it.
-    places.erase(std::remove_if(places.begin(), places.end(),
-                                [&](const Place& p) {
-                                  return !p.target.id.empty() && is_rejected(p.target.id);
-                                }),
-                 places.end());
-    return places;
-  }
-
-  /// Whether instance `id` was refused for this step and has neither moved nor been seen since
-  /// (or was refused kMaxRejections times).
-  bool is_rejected(const std::string& id) const {
-    if (auto it = refusals.find(id); it != refusals.end() && it->second >= kMaxRejections)
-      return true;
-    const KnownInstance* k = ex.knowledge_.find(id);
-    for (const Rejection& r : rejected) {
-      if (r.id != id) continue;
-      if (!k) return true;
-      const bool seen_since = r.unseen && !k->missing && k->last_seen > r.time;
-      if (world::distance(k->position, r.at) < 0.5 && !seen_since) return true;
+  /// The target a product path sets for the letter read at node `v` taking
+  /// `from` to `to` (`find`: the proposition an optimistic find adds, -1 none).
+  StepTarget target_at(const ProductNode& v, State from, State to, int find) const {
+    StepTarget t;
+    const Point c = grid.centre(v.cell);
+    t.point = t.fire = c;
+    if (find >= 0) {
+      t.kind = StepTarget::Kind::kExplore;
+      t.prop = find;
+      std::vector<const world::Region*> regs = field.search_regions(find, c);
+      if (!regs.empty()) t.region = regs.front()->name;
+      return t;
     }
-    return false;
+    const Letter l = field.label_of_cell(v.cell).may;
+    const automata::CubeGuard* g = mission.guard(from, to);
+    const automata::Cube* cube = nullptr;
+    if (g)
+      for (const automata::Cube& cu : g->cubes)
+        if (cu.holds(l)) {
+          cube = &cu;
+          break;
+        }
+    if (!cube) return t;
+    // Objects first (the thing to look at), then regions.
+    for (Letter b = cube->pos; b; b &= b - 1) {
+      int i = __builtin_ctzll(b);
+      if (mission.props()[static_cast<std::size_t>(i)].is_region) continue;
+      std::vector<const KnownInstance*> prov = field.providers(i, c);
+      if (prov.empty()) continue;
+      t.kind = StepTarget::Kind::kInstance;
+      t.prop = i;
+      t.id = prov.front()->id;
+      t.point = prov.front()->position;
+      return t;
+    }
+    for (Letter b = cube->pos; b; b &= b - 1) {
+      int i = __builtin_ctzll(b);
+      const PropInfo& p = mission.props()[static_cast<std::size_t>(i)];
+      if (!p.is_region) continue;
+      t.kind = StepTarget::Kind::kRegion;
+      t.prop = i;
+      t.region = p.region;
+      return t;
+    }
+    return t;
   }
-  /// Refuses instance `id` for the current step; `unseen`: because it was not seen at its place.
-  void reject(const std::string& id, bool unseen = true) {
-    const KnownInstance* k = ex.knowledge_.find(id);
-    rejected.push_back({id, k ? k->position : Point{kInf, kInf}, now(), unseen});
-    ++refusals[id];
+
+  /// The steps of a product path to an accepting visit: one per letter that
+  /// changes the state, and the final (visiting) letter.
+  std::vector<PlanStep> to_steps(const ProductPath& p) const {
+    std::vector<PlanStep> steps;
+    for (std::size_t i = 0; i < p.reads.size(); ++i) {
+      const ReadEvent& e = p.reads[i];
+      const bool last = i + 1 == p.reads.size();
+      if (e.from == e.to && !last) continue;  // travel
+      PlanStep s;
+      s.from = e.from;
+      s.to = e.to;
+      s.edges = {{e.from, e.to}};
+      s.target = target_at(p.nodes[static_cast<std::size_t>(e.index)], e.from, e.to, e.search_prop);
+      s.suffix = prefix_done;
+      steps.push_back(s);
+    }
+    return steps;
+  }
+
+  /// Commits to another run of the NBA on the same word.
+  void switch_run(State r, const std::string& why) {
+    if (r == q) return;
+    emit("switch", {{"from", q}, {"to", r}, {"reason", why}});
+    q = r;
+    refusals.clear();
+  }
+
+  /// The cheapest route to the next accepting visit over the product: the
+  /// known world first, then exploring for what has no known instance, then
+  /// exploring for anything.
+  std::optional<ProductPath> best_route(std::vector<State> states) {
+    Product::Start st = start_here(std::move(states));
+    for (SearchMode m : {SearchMode::kNone, SearchMode::kUnknown, SearchMode::kAny})
+      if (std::optional<ProductPath> r = product.route_to_acceptance(st, m)) return r;
+    return std::nullopt;
   }
 
   bool reroute_from_scratch(const std::string& why) {
-    std::optional<Route> r =
-        route_to_acceptance(mission, grid, q, pos(), current_places(), travel_label());
+    std::optional<ProductPath> r = best_route(run_states());
     if (!r) {
+      std::string states;
+      for (State s : runs.states()) states += (states.empty() ? "" : ", ") + std::to_string(s);
       finish(OutcomeKind::kInfeasible,
-             "no accepting state is reachable from NBA state " + std::to_string(q) +
-                 " through the known instances and the unsearched regions (" + why + ")");
+             "no accepting cycle is reachable from NBA state(s) " + states +
+                 " in the product of the automaton with the known world and the unsearched "
+                 "regions (" + why + ")");
       return false;
     }
+    if (!r->nodes.empty()) switch_run(r->nodes.front().q, "the only runs with a way to acceptance");
     plan.clear();
-    for (PlanStep& s : r->steps) s.suffix = prefix_done, plan.push_back(s);
+    for (PlanStep& s : to_steps(*r)) plan.push_back(s);
     json order = json::array();
-    for (const PlanStep& s : r->steps) order.push_back(target_json(s.target));
+    for (const PlanStep& s : plan) order.push_back(target_json(s.target));
     emit("reroute", {{"reason", why}, {"new_cost", round3(r->cost)}, {"order", order}});
     return true;
   }
 
-  /// Geodesic cost of the current plan up to its next accepting visit.
-  double plan_cost_to_acceptance() const {
+  /// The accept filter of a step's goal letter (see plan_path()).
+  std::function<bool(int, int)> accept_for(const StepTarget& t) const {
+    switch (t.kind) {
+      case StepTarget::Kind::kInstance: {
+        const KnownInstance* k = ex.knowledge_.find(t.id);
+        if (!k || k->missing) return [](int, int) { return false; };
+        Point at = k->position;
+        double r = k->radius;
+        return [this, at, r](int cell, int find) {
+          return find < 0 && world::distance(grid.centre(cell), at) <= r + 1e-9;
+        };
+      }
+      case StepTarget::Kind::kExplore: {
+        int prop = t.prop;
+        std::string region = t.region;
+        return [this, prop, region](int cell, int find) {
+          if (find != prop) return false;
+          if (region.empty()) return true;
+          for (const world::Region* r : field.search_regions(prop, grid.centre(cell)))
+            if (r->name == region) return true;
+          return false;
+        };
+      }
+      default:
+        return [](int, int find) { return find < 0; };
+    }
+  }
+
+  /// The goal of edge k of step s: the step's target for its last edge;
+  /// earlier edges (read on the way, e.g. leaving a place) anywhere.
+  std::pair<Product::ReachGoal, std::function<bool(int, int)>> goal_of(const PlanStep& s,
+                                                                      std::size_t k) const {
+    auto [a, b] = s.edges[k];
+    if (k + 1 < s.edges.size())
+      return {Product::ReachGoal{a, b, SearchMode::kNone, -1}, [](int, int find) { return find < 0; }};
+    const bool explore = s.target.kind == StepTarget::Kind::kExplore;
+    return {Product::ReachGoal{a, b, explore ? SearchMode::kAny : SearchMode::kNone,
+                               explore ? s.target.prop : -1},
+            accept_for(s.target)};
+  }
+
+  /// Geodesic cost (in the product) of the current plan up to its next accepting visit.
+  double plan_cost_to_acceptance() {
     double cost = 0;
-    Point at = pos();
+    Product::Start st = start_here({q});
+    bool first = true;
     for (const PlanStep& s : plan) {
-      std::vector<double> field = grid.distance_field(at);
-      cost += grid.distance_in(field, s.target.point);
-      at = s.target.point;
+      for (std::size_t k = first ? edge_k : 0; k < s.edges.size(); ++k) {
+        auto [a, b] = s.edges[k];
+        if (st.states.front() != a) return kInf;
+        auto [g, accept] = goal_of(s, k);
+        std::optional<ProductPath> r = product.reach(st, g, accept);
+        if (!r) return kInf;
+        cost += r->cost;
+        const ProductNode& end = r->nodes.back();
+        st = Product::Start{{b}, grid.centre(end.cell),
+                            field.label_of_cell(end.cell).may};
+      }
+      first = false;
       if (mission.accepting(s.to)) return cost;
     }
     return kInf;
@@ -319,8 +467,7 @@ struct Executive::Impl {
   /// Beyond the paper: after a rebinding, take a cheaper NBA path if there is one.
   void maybe_reroute(const std::string& why) {
     if (!ex.opt_.reroute || plan.empty()) return;
-    std::optional<Route> r =
-        route_to_acceptance(mission, grid, q, pos(), current_places(), travel_label());
+    std::optional<ProductPath> r = best_route({q});
     if (!r) return;
     double old_cost = plan_cost_to_acceptance();
     if (!(r->cost < old_cost * 0.95 - 0.3)) return;
@@ -330,13 +477,11 @@ struct Executive::Impl {
       plan.pop_front();
       if (acc) break;
     }
-    for (auto it = r->steps.rbegin(); it != r->steps.rend(); ++it) {
-      it->suffix = prefix_done;
-      plan.push_front(*it);
-    }
+    std::vector<PlanStep> steps = to_steps(*r);
+    for (auto it = steps.rbegin(); it != steps.rend(); ++it) plan.push_front(*it);
     edge_k = 0;
     json order = json::array();
-    for (const PlanStep& s : r->steps) order.push_back(target_json(s.target));
+    for (const PlanStep& s : steps) order.push_back(target_json(s.target));
     emit("reroute", {{"reason", why},
                      {"old_cost", std::isinf(old_cost) ? json(nullptr) : json(round3(old_cost))},
                      {"new_cost", round3(r->cost)},
@@ -352,76 +497,112 @@ struct Executive::Impl {
               {"label", mission.letter_to_string(*letter)},
               {"at", xy(pos())},
               {"planned", planned}};
+    if (to != q) refusals.clear();
     q = to;
-    refusals.clear();
+    blocked_events = 0;
     ++out.transitions;
-    if (mission.accepting(q)) {
-      ++out.accepting_visits;
-      j["accepting"] = true;
-    }
+    if (mission.accepting(q)) j["accepting"] = true;
     emit("transition", j);
   }
 
-  void on_letter(Letter l) {
+  /// The accepting visits of the committed run: the prefix ends at the
+  /// first, each later one completes a cycle.
+  void count_visits() {
+    int v = runs.visits(q);
+    if (v < visits_seen) {  // a switch to a run with fewer visits
+      visits_seen = v;
+      out.cycles = std::max(0, v - 1);
+    }
+    while (visits_seen < v) {
+      ++visits_seen;
+      if (visits_seen == 1) {
+        prefix_done = true;
+      } else {
+        ++out.cycles;
+        emit("cycle", {{"cycles", out.cycles}});
+      }
+    }
+    out.accepting_visits = v;
+  }
+
+  /// The run is over when it may stay where it is forever (an accepting
+  /// state whose self-loop holds on the letter read last), or when the
+  /// cycles asked for are done and the known world still has an accepting
+  /// cycle to go on with.
+  bool check_completed() {
+    if (std::optional<State> h = runs.accepting_hold(*letter)) {
+      switch_run(*h, "an accepting state whose self-loop holds here");
+      finish(OutcomeKind::kCompleted,
+             "accepting NBA state " + std::to_string(q) + " with its self-loop true on " +
+                 mission.letter_to_string(*letter) + ": staying here satisfies the task");
+      return true;
+    }
+    if (prefix_done && ex.opt_.cycles > 0 && out.cycles >= ex.opt_.cycles &&
+        product.accepting_cycle_reachable(start_here(run_states()), SearchMode::kNone)) {
+      finish(OutcomeKind::kCompleted,
+             "the prefix and " + std::to_string(out.cycles) +
+                 " cycle(s) of the suffix are done, and an accepting cycle remains reachable");
+      return true;
+    }
+    return false;
+  }
+
+  void on_letter(Letter l, bool world_caused) {
     letter = l;
     emit("label",
          {{"label", mission.letter_to_string(l)}, {"bits", l}, {"at", xy(pos())}, {"q", q}});
+    if (!runs.can_read(l)) {
+      out.caused_by_world = world_caused;
+      finish(OutcomeKind::kViolated,
+             "the observed label " + mission.letter_to_string(l) +
+                 " leaves no run of the NBA a transition: the task is violated (" +
+                 (world_caused ? "the world changed around the robot" : "by the robot's motion") + ")");
+      return;
+    }
+    runs.read(l);
     bool fired = false;
     if (!plan.empty() && edge_k < plan.front().edges.size()) {
       auto [a, b] = plan.front().edges[edge_k];
-      if (a == q && a != b && mission.takes(a, b, l)) {
+      if (a == q && mission.takes(a, b, l) && runs.contains(b)) {
         fire(b, true);
         ++edge_k;
         fired = true;
       }
     }
-    if (!fired) {
-      if (mission.takes(q, q, l)) {
-        // stays in q
-      } else {
-        // Not planned: any other move the letter allows (then re-plan).
-        std::optional<State> alt;
-        for (const Edge& e : mission.out(q))
-          if (e.dst != q && e.guard.holds(l)) {
-            alt = e.dst;
-            break;
-          }
-        if (!alt) {
-          finish(OutcomeKind::kViolated, "the observed label " + mission.letter_to_string(l) +
-                                             " leaves NBA state " + std::to_string(q) +
-                                             " no transition: the task is violated");
-          return;
-        }
+    bool replan = false;
+    if (!fired && !(mission.takes(q, q, l) && runs.contains(q))) {
+      // Not planned: another move of the committed run, else another run.
+      std::optional<State> alt;
+      for (const Edge& e : mission.out(q))
+        if (e.dst != q && e.guard.holds(l) && (!alt || (product.live(e.dst) && !product.live(*alt))))
+          alt = e.dst;
+      if (alt) {
         fire(*alt, false);
-        plan.clear();
-        if (sink_reached()) return;
-        reroute_from_scratch("an unplanned transition");
-        edge_k = 0;
-        start_step();
-        return;
+      } else {
+        std::optional<State> best;
+        for (State r : runs.states())
+          if (!best || (product.live(r) && !product.live(*best)) ||
+              (product.live(r) == product.live(*best) && runs.visits(r) > runs.visits(*best)))
+            best = r;
+        switch_run(*best, "the committed run has no move on " + mission.letter_to_string(l));
       }
+      replan = true;
     }
-    if (sink_reached()) return;
+    count_visits();
+    if (check_completed()) return;
+    if (replan) {
+      plan.clear();
+      reroute_from_scratch("an unplanned transition");
+      edge_k = 0;
+      start_step();
+      return;
+    }
     // Step done?
-    if (!plan.empty() && edge_k >= plan.front().edges.size() && !plan.front().edges.empty() &&
-        q == plan.front().to) {
+    if (!plan.empty() && edge_k >= plan.front().edges.size() && q == plan.front().to) {
       PlanStep done = plan.front();
       plan.pop_front();
       edge_k = 0;
       emit("step_done", {{"subgoal", done.subgoal}, {"q", q}});
-      if (!done.suffix) {
-        if (plan.empty() || plan.front().suffix) prefix_done = true;
-      } else if (plan.empty() || !plan.front().suffix ||
-                 (done.subgoal >= 0 && done.subgoal == suffix_template.back().subgoal)) {
-        ++out.cycles;
-        emit("cycle", {{"cycles", out.cycles}});
-      }
-      if (mission.accepting(q) && !prefix_done) prefix_done = true;
-      if (prefix_done && ex.opt_.cycles > 0 && out.cycles >= ex.opt_.cycles) {
-        finish(OutcomeKind::kCompleted,
-               "the prefix and " + std::to_string(out.cycles) + " cycle(s) of the suffix are done");
-        return;
-      }
       if (plan.empty()) {
         refill();  // starts the next step itself
       } else if (!finished) {
@@ -430,131 +611,106 @@ struct Executive::Impl {
     }
   }
 
-  /// An accepting state whose self-loop is true: every continuation satisfies the task.
-  bool sink_reached() {
-    if (!mission.accepting_sink(q)) return false;
-    finish(OutcomeKind::kCompleted, "accepting NBA state " + std::to_string(q) +
-                                        " with a true self-loop reached: the task is satisfied");
-    return true;
-  }
-
   // ------------------------------------------------------------ targets
-  /// The geodesic distance from the robot to p.
-  double geodesic(Point p) const {
-    auto path_opt = grid.path(pos(), p);
-    if (!path_opt) return kInf;
-    double d = 0;
-    for (std::size_t i = 1; i < path_opt->size(); ++i)
-      d += world::distance((*path_opt)[i - 1], (*path_opt)[i]);
-    return d;
+  /// The current step's edge (q, next state), if the plan is in step with the run.
+  std::optional<std::pair<State, State>> current_edge() const {
+    if (plan.empty() || edge_k >= plan.front().edges.size()) return std::nullopt;
+    auto e = plan.front().edges[edge_k];
+    if (e.first != q) return std::nullopt;
+    return e;
   }
 
-  /// Gate (and exploration) rebinding: the next place that can satisfy the
-  /// step's proposition, N(x): the nearest valid known instance, else the
-  /// nearest unsearched region its binding allows. False: nothing is left.
+  /// Gate (and exploration) rebinding: the next place where the step's
+  /// letter can be read, N(x) in the product: the nearest known instance
+  /// (or place) where the whole guard holds and the way there keeps the
+  /// state, else the nearest unsearched place its binding allows. When none
+  /// is left, another NBA path; false when nothing is left at all.
   bool choose_next(const std::string& rule, const std::string& reason) {
+    std::optional<std::pair<State, State>> e = current_edge();
+    if (!e) return reroute_from_scratch(rule + ": " + reason);
     PlanStep& s = plan.front();
     StepTarget old = s.target;
-    int prop = s.target.prop;
-    if (prop < 0) return false;
-    const PropInfo& p = mission.props()[prop];
-    StepTarget best;
-    double best_d = kInf;
-    if (!p.is_region) {
-      for (const KnownInstance& k : ex.knowledge_.instances()) {
-        if (k.missing || !ex.knowledge_.valid_for(prop, k)) continue;
-        if (is_rejected(k.id)) continue;
-        double d = geodesic(k.position);
-        if (d < best_d) {
-          best_d = d;
-          best.kind = StepTarget::Kind::kInstance;
-          best.prop = prop;
-          best.id = k.id;
-          best.point = k.position;
-        }
-      }
-      if (best_d == kInf) {
-        for (const world::Region* r : ex.knowledge_.unsearched_regions_for(prop)) {
-          Point at = region_point(mission.world(), grid, *r);
-          double d = geodesic(at);
-          if (d < best_d) {
-            best_d = d;
-            best.kind = StepTarget::Kind::kExplore;
-            best.prop = prop;
-            best.region = r->name;
-            best.point = at;
-          }
-        }
-      }
+    Product::Start st = start_here({q});
+    std::optional<ProductPath> r;
+    for (SearchMode m : {SearchMode::kNone, SearchMode::kUnknown, SearchMode::kAny}) {
+      r = product.reach(st, Product::ReachGoal{e->first, e->second, m, -1},
+                        [&](int, int find) { return m == SearchMode::kNone ? find < 0 : true; });
+      if (r) break;
     }
-    if (best_d == kInf) {
-      std::string searched;
-      for (const world::Region& r : mission.world().map().regions)
-        if (ex.knowledge_.searched(r.name)) searched += (searched.empty() ? "" : ", ") + r.name;
-      finish(
-          OutcomeKind::kInfeasible,
-          "no " + p.name + " can be found: every known valid instance was missing" +
-              (searched.empty() ? std::string() : " and regions " + searched + " were searched"));
-      return false;
+    if (!r) {
+      bool ok = reroute_from_scratch(rule + ": " + reason + "; no place for this step is left");
+      if (ok) {
+        edge_k = 0;
+        start_step();
+      }
+      return ok;
     }
-    s.target = best;
+    const ReadEvent& last = r->reads.back();
+    s.target = target_at(r->nodes.back(), last.from, last.to, last.search_prop);
     ++out.rebinds;
     emit("rebind", {{"rule", rule},
                     {"reason", reason},
                     {"from", target_json(old)},
-                    {"to", target_json(best)},
-                    {"distance", round3(best_d)}});
-    arrived_at = -1;
-    spin_start = -1;
-    path.clear();
-    best_goal_dist = kInf;
-    last_progress = now();
+                    {"to", target_json(s.target)},
+                    {"distance", round3(r->cost)}});
+    reset_navigation();
     maybe_reroute("after " + rule + " rebinding");
     return true;
   }
 
-  /// Greedy: a perceived valid instance closer than the current target.
+  /// Greedy: a perceived valid instance closer than the current target where
+  /// the step's letter can be read.
   void greedy() {
     if (!ex.opt_.greedy || plan.empty()) return;
+    std::optional<std::pair<State, State>> e = current_edge();
+    if (!e) return;
     PlanStep& s = plan.front();
+    if (edge_k + 1 != s.edges.size()) return;  // the target is for the step's last edge
     int prop = s.target.prop;
-    if (prop < 0 || mission.props()[prop].is_region) return;
-    double d_now = s.target.kind == StepTarget::Kind::kInstance
-                       ? world::distance(pos(), s.target.point)
-                       : kInf;  // exploring: any valid instance seen is better
-    const KnownInstance* best = nullptr;
-    double best_d = d_now - (std::isinf(d_now) ? 0 : ex.opt_.greedy_margin);
+    if (prop < 0 || mission.props()[static_cast<std::size_t>(prop)].is_region) return;
+    if (field.version() == greedy_version && now() - greedy_time < 1.0) return;
+    greedy_version = field.version();
+    greedy_time = now();
+    const bool exploring = s.target.kind == StepTarget::Kind::kExplore;
+    double d_now = s.target.kind == StepTarget::Kind::kInstance ? world::distance(pos(), s.target.point)
+                                                                : kInf;
+    std::vector<std::pair<double, const KnownInstance*>> cands;
     for (const KnownInstance& k : ex.knowledge_.instances()) {
       if (k.missing || k.id == s.target.id || std::isinf(k.last_seen)) continue;
       if (!ex.knowledge_.valid_for(prop, k)) continue;
-      if (is_rejected(k.id)) continue;
       double d = world::distance(pos(), k.position);
-      if (d < best_d) best_d = d, best = &k;
+      if (d < d_now - (std::isinf(d_now) ? 0 : ex.opt_.greedy_margin)) cands.push_back({d, &k});
     }
-    if (!best) return;
-    StepTarget old = s.target;
-    s.target.kind = StepTarget::Kind::kInstance;
-    s.target.id = best->id;
-    s.target.point = best->position;
-    s.target.region.clear();
-    ++out.rebinds;
-    bool exploring = old.kind == StepTarget::Kind::kExplore;
-    emit("rebind", {{"rule", exploring ? "greedy-explore" : "greedy"},
-                    {"reason", exploring ? best->id + " seen while exploring " + old.region
-                                         : best->id + " is closer than " + old.id},
-                    {"from", target_json(old)},
-                    {"to", target_json(s.target)},
-                    {"d_old", std::isinf(d_now) ? json(nullptr) : json(round3(d_now))},
-                    {"d_new", round3(best_d)}});
-    arrived_at = -1;
-    spin_start = -1;
-    path.clear();
-    best_goal_dist = kInf;
-    last_progress = now();
-    maybe_reroute("after greedy rebinding");
+    std::sort(cands.begin(), cands.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (cands.size() > 3) cands.resize(3);
+    for (auto [d, k] : cands) {
+      StepTarget t;
+      t.kind = StepTarget::Kind::kInstance;
+      t.prop = prop;
+      t.id = k->id;
+      t.point = t.fire = k->position;
+      std::optional<ProductPath> r = product.reach(
+          start_here({q}), Product::ReachGoal{e->first, e->second, SearchMode::kNone, -1}, accept_for(t));
+      if (!r) continue;  // the whole guard cannot hold near it, or no way there keeps the state
+      StepTarget old = s.target;
+      t.fire = grid.centre(r->nodes.back().cell);
+      s.target = t;
+      ++out.rebinds;
+      emit("rebind", {{"rule", exploring ? "greedy-explore" : "greedy"},
+                      {"reason", exploring ? k->id + " seen while exploring " + old.region
+                                           : k->id + " is closer than " + old.id},
+                      {"from", target_json(old)},
+                      {"to", target_json(s.target)},
+                      {"d_old", std::isinf(d_now) ? json(nullptr) : json(round3(d_now))},
+                      {"d_new", round3(d)}});
+      reset_navigation();
+      maybe_reroute("after greedy rebinding");
+      return;
+    }
   }
 
-  /// How close the robot must come to the step's target.
+  /// How close the robot must come to an instance target.
   double stop_distance(const StepTarget& t) const {
     if (t.kind == StepTarget::Kind::kInstance) {
       const KnownInstance* k = ex.knowledge_.find(t.id);
@@ -563,36 +719,60 @@ struct Executive::Impl {
     return 0.3;
   }
 
-  /// Where the robot drives for target t: instances, a free point within the
-  /// stop distance (so the label holds there); other targets, the free point
-  /// nearest to the target point within 1.5 m, clear of the obstacles.
-  Point goal_for(const StepTarget& t) const {
-    double reach = t.kind == StepTarget::Kind::kInstance ? stop_distance(t) : 1.5;
-    if (std::optional<int> c = grid.nearest_free(t.point, reach, obstacles)) return grid.centre(*c);
-    return t.point;
+  /// The target of the current edge: the step's own for its last edge, a
+  /// point (where the letter is read on the way) for earlier ones.
+  StepTarget current_target() const {
+    StepTarget t = plan.front().target;
+    if (edge_k + 1 < plan.front().edges.size()) {
+      t.kind = StepTarget::Kind::kPoint;
+      t.id.clear();
+    }
+    return t;
   }
 
-  /// Whether the robot is at target t.
+  /// Whether the robot is at target t: an instance within its stop
+  /// distance or at the end of its path; a place where the step's letter is
+  /// read where it stands (or the very end of its path); an exploration
+  /// target at the end of its path.
   bool arrived(const StepTarget& t) const {
-    if (t.kind == StepTarget::Kind::kInstance)
-      return world::distance(pos(), t.point) <= stop_distance(t) + 0.15;
-    return world::distance(pos(), goal_for(t)) <= 0.35;
+    if (std::isinf(nav_goal.x)) return false;
+    const double d = world::distance(pos(), nav_goal);
+    switch (t.kind) {
+      case StepTarget::Kind::kInstance: {
+        if (d <= 0.1 || (nav_goal_deep && d <= 0.35)) return true;
+        if (world::distance(pos(), t.point) > stop_distance(t) + 0.15) return false;
+        std::optional<std::pair<State, State>> e = current_edge();
+        if (!e) return false;
+        std::vector<State> nx = product.successors({e->first}, field.at(pos()).may);
+        return std::binary_search(nx.begin(), nx.end(), e->second);
+      }
+      case StepTarget::Kind::kExplore:
+        return d <= 0.35;
+      default: {
+        if (d <= 0.1) return true;
+        std::optional<std::pair<State, State>> e = current_edge();
+        if (!e || d > 1.0) return false;
+        const Letter here = field.at(pos()).may;
+        if (letter && here == *letter) return false;  // not a new letter
+        std::vector<State> nx = product.successors({e->first}, here);
+        return std::binary_search(nx.begin(), nx.end(), e->second);
+      }
+    }
   }
 
-  /// Gate and exploration bookkeeping at the target. Returns the yaw the
-  /// robot should face while there, if any.
+  /// Gate and exploration bookkeeping at the target.
   void at_target() {
     PlanStep& s = plan.front();
-    StepTarget& t = s.target;
+    if (s.target.kind == StepTarget::Kind::kInstance)
+      if (KnownInstance* k = ex.knowledge_.find(s.target.id)) s.target.point = k->position;  // follow moving instances
+    const StepTarget t = current_target();
     if (t.kind == StepTarget::Kind::kInstance) {
       KnownInstance* k = ex.knowledge_.find(t.id);
-      if (k) t.point = k->position;  // follow moving instances
       if (!k || k->missing) {
         emit("declined", {{"from", q},
                           {"guard_of", step_json(s)},
                           {"label", mission.letter_to_string(letter.value_or(0))},
                           {"reason", t.id + " was found missing"}});
-        reject(t.id);
         choose_next("gate", t.id + " is not where it was believed to be");
         return;
       }
@@ -610,6 +790,7 @@ struct Executive::Impl {
       if (now() - spin_start > 2 * M_PI / (0.8 * ex.opt_.max_yaw_rate) + 0.5) {
         ex.knowledge_.mark_searched(t.region);
         emit("searched", {{"region", t.region}});
+        sync_field();
         choose_next("explore", "nothing valid seen in " + t.region);
       }
       return;
@@ -624,16 +805,19 @@ struct Executive::Impl {
                                        : "the planned label was not observed"}});
       if (t.kind == StepTarget::Kind::kInstance) {
         KnownInstance* k = ex.knowledge_.find(t.id);
-        if (k && !ex.knowledge_.observed(*k, now())) {
-          k->missing = true;
-          k->missing_since = now();
-          emit("world", {{"change", "missing"},
-                         {"id", k->id},
-                         {"class", k->object_class},
-                         {"at", xy(k->position)},
-                         {"source", "gate"}});
+        if (k) {
+          ++refusals[k->id];
+          if (!ex.knowledge_.observed(*k, now()) || refusals[k->id] >= kMaxRefusals) {
+            k->missing = true;
+            k->missing_since = now();
+            emit("world", {{"change", "missing"},
+                           {"id", k->id},
+                           {"class", k->object_class},
+                           {"at", xy(k->position)},
+                           {"source", "gate"}});
+            sync_field();
+          }
         }
-        reject(t.id);
         choose_next("gate", t.id + " is not there");
       } else {
         reroute_from_scratch("the planned label was not observed at the target");
@@ -665,6 +849,170 @@ struct Executive::Impl {
     }
   }
 
+  /// One byte per grid cell: inside an obstacle disc.
+  std::vector<std::uint8_t> obstacle_mask() const {
+    std::vector<std::uint8_t> m(static_cast<std::size_t>(grid.width() * grid.height()), 0);
+    for (const DiscObstacle& d : obstacles) {
+      int c0 = grid.cell_of({d.centre.x - d.radius, d.centre.y - d.radius});
+      int c1 = grid.cell_of({d.centre.x + d.radius, d.centre.y + d.radius});
+      for (int j = c0 / grid.width(); j <= c1 / grid.width(); ++j)
+        for (int i = c0 % grid.width(); i <= c1 % grid.width(); ++i) {
+          int c = j * grid.width() + i;
+          if (world::distance(grid.centre(c), d.centre) < d.radius) m[static_cast<std::size_t>(c)] = 1;
+        }
+    }
+    return m;
+  }
+
+  /// Closes the cells within the backend's tracking margin of a cell the
+  /// robot may not enter in state `from` (so the shield need not stop it
+  /// at every boundary it passes), except cells where the goal is read.
+  void add_clearance(std::vector<std::uint8_t>& m, State from,
+                     const std::function<bool(int, int)>& accept, State to) const {
+    const int r = static_cast<int>(std::ceil(envelope.margin / grid.resolution() - 1e-9));
+    if (r <= 0) return;
+    const int w = grid.width(), h = grid.height();
+    std::vector<std::uint8_t> bad(static_cast<std::size_t>(w * h), 0);
+    for (int c = 0; c < w * h; ++c) {
+      if (!grid.free(c)) continue;
+      const int k = field.class_of(c);
+      if (product.travel(k, from)) continue;
+      const std::vector<State>& nx = product.next(k, from);
+      if (product.safe(k, from) && std::binary_search(nx.begin(), nx.end(), to) && accept(c, -1)) continue;
+      bad[static_cast<std::size_t>(c)] = 1;
+    }
+    for (int c = 0; c < w * h; ++c) {
+      if (!bad[static_cast<std::size_t>(c)]) continue;
+      int ci = c % w, cj = c / w;
+      for (int j = std::max(0, cj - r); j <= std::min(h - 1, cj + r); ++j)
+        for (int i = std::max(0, ci - r); i <= std::min(w - 1, ci + r); ++i) {
+          int n = j * w + i;
+          if (bad[static_cast<std::size_t>(n)]) continue;
+          if ((i - ci) * (i - ci) + (j - cj) * (j - cj) <= r * r) m[static_cast<std::size_t>(n)] = 1;
+        }
+    }
+  }
+
+  /// Whether the straight move a→b (after reading `before` last) keeps the
+  /// state `from` until, at most in its final piece, the goal letter of
+  /// `from`→`to` (when `final`).
+  bool segment_ok(Point a, Point b, Letter before, State from, State to, bool final,
+                  bool with_people) const {
+    if (!grid.line_free(a, b, with_people ? obstacles : std::vector<DiscObstacle>{})) return false;
+    std::vector<LabelField::Piece> ps = field.pieces(a, b);
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      const PlaceLabel& l = ps[i].label;
+      if (l.may == before) continue;
+      if (product.label_travel(l, from)) {
+        before = l.may;
+        continue;
+      }
+      if (final && i + 1 == ps.size() && product.label_safe(l, from)) {
+        std::vector<State> nx = product.successors({from}, l.may);
+        if (std::binary_search(nx.begin(), nx.end(), to)) return true;
+      }
+      return false;
+    }
+    return true;
+  }
+
+  /// Plans the path of the current step in the product: from the robot,
+  /// keeping the state, to the nearest place where the step's letter is
+  /// read near its target. False when there is none (with the people seen
+  /// lately as obstacles when `with_people`).
+  bool plan_path(bool with_people) {
+    std::optional<std::pair<State, State>> e = current_edge();
+    if (!e) return false;
+    const bool last_edge = edge_k + 1 == plan.front().edges.size();
+    StepTarget t = plan.front().target;
+    if (!last_edge) t.kind = StepTarget::Kind::kPoint;  // read on the way
+    auto [g, accept] = goal_of(plan.front(), edge_k);
+    std::vector<std::uint8_t> blocked = with_people ? obstacle_mask()
+                                                    : std::vector<std::uint8_t>(
+                                                          static_cast<std::size_t>(grid.width() * grid.height()), 0);
+    std::vector<std::uint8_t> clear = blocked;
+    add_clearance(clear, e->first, accept, e->second);
+    std::optional<ProductPath> r = product.reach(start_here({q}), g, accept, &clear);
+    if (!r) r = product.reach(start_here({q}), g, accept, &blocked);
+    if (!r) return false;
+    // Waypoints: the robot, then the cells' centres, shortened where the
+    // straight line keeps the same letters allowed.
+    std::vector<Point> pts{pos()};
+    for (std::size_t i = 1; i < r->nodes.size(); ++i) pts.push_back(grid.centre(r->nodes[i].cell));
+    // For an instance, go on toward it while the letter stays the goal's:
+    // the free place nearest to it within the stop distance.
+    nav_goal_deep = false;
+    if (t.kind == StepTarget::Kind::kInstance) {
+      if (const KnownInstance* k = ex.knowledge_.find(t.id)) {
+        const Point end = pts.back();
+        const double reach = stop_distance(t);
+        const std::vector<DiscObstacle> obs = with_people ? obstacles : std::vector<DiscObstacle>{};
+        std::vector<std::pair<double, int>> cells;
+        int c0 = grid.cell_of({k->position.x - reach, k->position.y - reach});
+        int c1 = grid.cell_of({k->position.x + reach, k->position.y + reach});
+        for (int j = c0 / grid.width(); j <= c1 / grid.width(); ++j)
+          for (int i = c0 % grid.width(); i <= c1 % grid.width(); ++i) {
+            int c = j * grid.width() + i;
+            double dd = world::distance(grid.centre(c), k->position);
+            if (dd <= reach && grid.free(c)) cells.push_back({dd, c});
+          }
+        std::sort(cells.begin(), cells.end());
+        for (auto [dd, c] : cells) {
+          Point deeper = grid.centre(c);
+          if (world::distance(deeper, end) < 0.05) break;  // the end is already as deep as it gets
+          bool clear = true;
+          for (const DiscObstacle& o : obs)
+            if (world::distance(deeper, o.centre) < o.radius) clear = false;
+          if (!clear) continue;
+          std::vector<State> nx = product.successors({e->first}, field.at(deeper).may);
+          if (!std::binary_search(nx.begin(), nx.end(), e->second)) continue;
+          if (!grid.line_free(end, deeper, obs)) continue;
+          pts.push_back(deeper);
+          nav_goal_deep = true;
+          break;
+        }
+      }
+    }
+    // For a place, go a little past the first cell where the letter is read,
+    // while it stays the same (the robot stops near its goal).
+    if (t.kind == StepTarget::Kind::kRegion || t.kind == StepTarget::Kind::kPoint) {
+      const std::size_t n = pts.size();
+      Point end = pts.back(), prev = pts[n >= 2 ? n - 2 : 0];
+      double len = world::distance(prev, end);
+      if (len > 1e-9) {
+        Point deeper = end + (0.3 / len) * (end - prev);
+        std::optional<int> c = grid.nearest_free(deeper, 0.05);
+        if (c && field.at(deeper).may == field.at(end).may &&
+            grid.line_free(end, deeper, with_people ? obstacles : std::vector<DiscObstacle>{}))
+          pts.push_back(deeper);
+      }
+    }
+    const std::size_t goal_index = r->nodes.size() - 1;  // pts index of the first goal cell
+    std::vector<Point> out{pts.front()};
+    Letter before = letter.value_or(0);
+    std::size_t i = 0;
+    while (i + 1 < pts.size()) {
+      std::size_t j = i + 1;
+      while (j + 1 < pts.size() &&
+             segment_ok(pts[i], pts[j + 1], before, e->first, e->second, j + 1 >= goal_index, with_people))
+        ++j;
+      out.push_back(pts[j]);
+      if (j < goal_index) before = field.at(pts[j]).may;
+      i = j;
+    }
+    path = std::move(out);
+    nav_goal = path.back();
+    if (std::getenv("VRPC_DEBUG_PATH")) {
+      std::fprintf(stderr, "t=%.2f plan_path q=%d edge %d->%d people=%d cost=%.2f:", now(), q, e->first,
+                   e->second, with_people, r->cost);
+      for (Point p : path) std::fprintf(stderr, " (%.2f,%.2f)", p.x, p.y);
+      std::fprintf(stderr, "\n");
+    }
+    nav_cost = r->cost;
+    path_version = field.version();
+    return true;
+  }
+
   backends::VelocityCommand navigate() {
     backends::VelocityCommand cmd;
     if (plan.empty()) return cmd;
@@ -694,18 +1042,14 @@ struct Executive::Impl {
       cmd.vy = 0.25 * (-sn * away.x + c * away.y);
       return cmd;
     }
-    const StepTarget& t = plan.front().target;
+    const StepTarget t = current_target();
     world::Pose2 pose = ex.backend_.pose();
     Point x = pose.position();
-    Point goal = goal_for(t);
-    double d = world::distance(x, t.point);
-    double stop = stop_distance(t);
-    if (t.kind != StepTarget::Kind::kInstance) d = world::distance(x, goal), stop = 0.3;
     auto face = [&](double yaw) {
       double e = wrap_angle(yaw - pose.yaw);
       cmd.yaw_rate = std::clamp(2.0 * e, -ex.opt_.max_yaw_rate, ex.opt_.max_yaw_rate);
     };
-    if (d <= stop) {
+    if (arrived(t)) {
       if (t.kind == StepTarget::Kind::kExplore && spin_start >= 0) {
         cmd.yaw_rate = 0.8 * ex.opt_.max_yaw_rate;
       } else {
@@ -722,21 +1066,17 @@ struct Executive::Impl {
       return cmd;
     }
     // (Re)plan the path.
-    bool goal_moved = world::distance(path_goal, t.point) > 0.3;
-    if (path.empty() || goal_moved || now() - last_plan > 1.0) {
+    if (path.empty() || now() - last_plan > 1.0 || path_version != field.version()) {
       last_plan = now();
-      auto p = grid.path(x, goal, obstacles);
-      if (!p) p = grid.path(x, goal);  // people may move away
-      if (p) {
-        path = *p;
-        path_goal = t.point;
+      if (plan_path(true) || plan_path(false)) {
         no_path_since = -1;
       } else {
         path.clear();
+        nav_goal = {kInf, kInf};
         if (no_path_since < 0) no_path_since = now();
       }
     }
-    if (path.empty()) return cmd;
+    if (path.size() < 2) return cmd;
     // Pure pursuit on the path.
     Point look = path.back();
     double acc = 0;
@@ -751,11 +1091,12 @@ struct Executive::Impl {
     }
     // Drop waypoints already passed.
     while (path.size() > 2 && world::distance(x, path[1]) < 0.3) path.erase(path.begin() + 1);
+    double d = world::distance(x, path.back());
     double e = wrap_angle(std::atan2(look.y - x.y, look.x - x.x) - pose.yaw);
     cmd.yaw_rate = std::clamp(2.0 * e, -ex.opt_.max_yaw_rate, ex.opt_.max_yaw_rate);
     double v = ex.opt_.max_speed * std::max(0.0, std::cos(e));
     if (std::abs(e) > 0.9) v = 0;
-    v = std::min(v, 0.5 + 0.6 * (d - stop));  // slow down near the goal
+    v = std::min(v, 0.5 + 0.6 * d);  // slow down near the goal
     cmd.vx = std::max(0.0, v);
     // Progress watch, on the length of the path still to go (a route may lead away from its
     // target for a while, e.g. along a corridor to the stairs).
@@ -763,6 +1104,43 @@ struct Executive::Impl {
     for (std::size_t i = 2; i < path.size(); ++i)
       remaining += world::distance(path[i - 1], path[i]);
     if (remaining < best_goal_dist - 0.2) best_goal_dist = remaining, last_progress = now();
+    return cmd;
+  }
+
+  /// The shield: refuses (stops the translation of) a command that could
+  /// make the robot read a letter no live run can take before it could stop.
+  backends::VelocityCommand shield(backends::VelocityCommand cmd) {
+    if (!ex.opt_.shield || !letter) return cmd;
+    world::Pose2 pose = ex.backend_.pose();
+    double c = std::cos(pose.yaw), s = std::sin(pose.yaw);
+    double vx = cmd.vx, vy = cmd.vy;
+    double sp = std::hypot(vx, vy);
+    if (sp > envelope.max_speed && sp > 0) vx *= envelope.max_speed / sp, vy *= envelope.max_speed / sp;
+    Point v{c * vx - s * vy, s * vx + c * vy};
+    std::vector<State> states = runs.states();
+    const double dt = ex.opt_.dt;
+    std::optional<ShieldHit> hit =
+        shield_check(product, field, states, *letter, pose.position(), v, dt, envelope);
+    if (hit && envelope.margin > 0) {
+      // Already within the margin of such a place: judge the centre line only,
+      // so the robot can move away.
+      backends::MotionEnvelope still = envelope;
+      if (shield_check(product, field, states, *letter, pose.position(), {0, 0}, dt, envelope)) {
+        still.margin = 0;
+        hit = shield_check(product, field, states, *letter, pose.position(), v, dt, still);
+      }
+    }
+    if (!hit) return cmd;
+    ++out.shield_interventions;
+    if (now() - last_shield_event > 1.0)
+      emit("shield", {{"at", xy(pose.position())},
+                      {"letter", mission.letter_to_string(hit->letter)},
+                      {"where", xy(hit->where)},
+                      {"command", json::array({round3(cmd.vx), round3(cmd.vy), round3(cmd.yaw_rate)})},
+                      {"action", "stop and re-plan"}});
+    last_shield_event = now();
+    path.clear();  // re-plan at the next step
+    cmd.vx = cmd.vy = 0;
     return cmd;
   }
 
@@ -785,6 +1163,38 @@ struct Executive::Impl {
       obs.people.push_back({world::distance(k.position, pose.position()), k.moving, now() - since});
     }
     return obs;
+  }
+
+  /// The robot could not make progress: people in the way mean waiting and
+  /// trying again; a target no way reaches means another one.
+  bool on_blocked() {
+    const StepTarget& tg = plan.front().target;
+    ++blocked_events;
+    std::optional<std::pair<State, State>> e = current_edge();
+    bool static_way = false;
+    if (e) {
+      std::vector<std::uint8_t> open(static_cast<std::size_t>(grid.width() * grid.height()), 0);
+      auto [g, accept] = goal_of(plan.front(), edge_k);
+      static_way = product.reach(start_here({q}), g, accept, &open).has_value();
+    }
+    emit("blocked", {{"target", target_json(tg)},
+                     {"at", xy(pos())},
+                     {"cause", static_way ? "people or objects in the way" : "no way to the target"}});
+    if (blocked_events > 6) {
+      finish(OutcomeKind::kStuck, "the robot cannot reach " + target_json(tg).dump() + " (" +
+                                      std::to_string(blocked_events) + " attempts)");
+      return false;
+    }
+    if (static_way) {
+      // Wait and try again: people move.
+      reset_navigation();
+      return true;
+    }
+    if (tg.kind == StepTarget::Kind::kExplore) {
+      ex.knowledge_.mark_searched(tg.region);
+      sync_field();
+    }
+    return choose_next("gate", "the target cannot be reached");
   }
 
   /// Perception: observations and world-model changes into the knowledge.
@@ -815,7 +1225,9 @@ void Executive::Impl::handle_frame(const perception::Frame& frame) {
     if (inst.missing) {
       known->missing = true;
     } else if (known->missing && inst.last_seen > known->missing_since) {
-      known->missing = false;  // seen again after the gate gave it up
+      // Seen again after the gate gave it up (unless refused too often in this state).
+      auto it = refusals.find(known->id);
+      if (it == refusals.end() || it->second < kMaxRefusals) known->missing = false;
     }
     if (inst.last_seen >= 0) known->last_seen = inst.last_seen;
     known->moving = false;  // until an observation of this frame says otherwise
@@ -839,6 +1251,7 @@ void Executive::Impl::handle_frame(const perception::Frame& frame) {
     emit("detections", {{"objects", objects}, {"latency_us", std::lround(r.timings.total_us)}});
   ++frames;
   perception_us += r.timings.total_us;
+  sync_field();
 }
 
 Executive::Executive(const MissionModel& mission, backends::Backend& backend, EventLog& log,
@@ -866,6 +1279,7 @@ Outcome Executive::run() {
                        {"cycles", opt_.cycles},
                        {"time_limit", opt_.time_limit}});
   m.q = mission_.initial();
+  m.sync_field();
   for (const PlanStep& s : m.bundle_steps(false)) m.plan.push_back(s);
   m.suffix_template = m.bundle_steps(true);
   if (m.plan.empty()) {
@@ -873,7 +1287,7 @@ Outcome Executive::run() {
     m.prefix_done = true;
   }
   m.start_step();
-  m.last_pos = m.pos();
+  m.last_pos = m.prev_pos = m.pos();
   control::GaitKind gait = backend_.gait();
   m.emit("gait", {{"gait", control::to_string(gait)}, {"reason", "initial"}});
 
@@ -897,9 +1311,14 @@ Outcome Executive::run() {
                       {"gait", control::to_string(backend_.gait())}});
       m.last_pose_log = t;
     }
-    // The observed label; a change is a new letter of the run's word.
+    // The observed label; a change is a new letter of the run's word. It is
+    // the world's doing when the robot would read it where it was a step ago.
     Letter l = knowledge_.observed_label(x, t);
-    if (!m.letter || l != *m.letter) m.on_letter(l);
+    if (!m.letter || l != *m.letter) {
+      bool world_caused = m.letter && knowledge_.observed_label(m.prev_pos, t) == l;
+      m.on_letter(l, world_caused);
+    }
+    m.prev_pos = x;
     if (m.finished) break;
     m.refill();
     if (m.plan.empty()) continue;
@@ -908,19 +1327,12 @@ Outcome Executive::run() {
     m.at_target();
     if (m.finished || m.plan.empty()) continue;
     backends::VelocityCommand cmd = m.navigate();
-    // Stuck: no progress toward the target for a long while, or no path.
+    // No progress toward the target for a long while, or no path.
     if ((m.no_path_since >= 0 && t - m.no_path_since > 8.0) || t - m.last_progress > 25.0) {
-      const StepTarget& tg = m.plan.front().target;
-      m.emit("blocked", {{"target", m.target_json(tg)}, {"at", xy(x)}});
-      if (tg.kind == StepTarget::Kind::kInstance) m.reject(tg.id, false);
-      if (tg.kind == StepTarget::Kind::kExplore) knowledge_.mark_searched(tg.region);
-      if (tg.prop < 0 || !m.choose_next("gate", "the target cannot be reached")) {
-        if (!m.finished)
-          m.finish(OutcomeKind::kStuck, "the robot cannot reach " + m.target_json(tg).dump());
-        break;
-      }
+      if (!m.on_blocked()) break;
       continue;
     }
+    cmd = m.shield(cmd);
     control::GaitDecision gd = m.gait_selector.update(m.scene(), t);
     if (gd.gait != gait) {
       backend_.request_gait(gd.gait);
@@ -954,17 +1366,21 @@ Outcome Executive::run() {
   o.path_length = m.out.path_length;
   o.frames = m.frames;
   o.perception_ms = m.frames ? m.perception_us / m.frames / 1000.0 : 0;
-  m.emit("outcome", {{"outcome", to_string(o.kind)},
-                     {"reason", o.reason},
-                     {"time", round3(o.time)},
-                     {"path_length", round3(o.path_length)},
-                     {"accepting_visits", o.accepting_visits},
-                     {"cycles", o.cycles},
-                     {"transitions", o.transitions},
-                     {"rebinds", o.rebinds},
-                     {"final_state", o.final_state},
-                     {"frames", o.frames},
-                     {"perception_ms", round3(o.perception_ms)}});
+  o.shield_interventions = m.out.shield_interventions;
+  json outcome = {{"outcome", to_string(o.kind)},
+                  {"reason", o.reason},
+                  {"time", round3(o.time)},
+                  {"path_length", round3(o.path_length)},
+                  {"accepting_visits", o.accepting_visits},
+                  {"cycles", o.cycles},
+                  {"transitions", o.transitions},
+                  {"rebinds", o.rebinds},
+                  {"final_state", o.final_state},
+                  {"frames", o.frames},
+                  {"perception_ms", round3(o.perception_ms)},
+                  {"shield_interventions", o.shield_interventions}};
+  if (o.kind == OutcomeKind::kViolated) outcome["cause"] = o.caused_by_world ? "world" : "motion";
+  m.emit("outcome", outcome);
   return o;
 }
 

@@ -29,7 +29,7 @@ enum class OutcomeKind {
   kInfeasible,  ///< the task cannot be done in this world (why: `Outcome::reason`)
   kTimeout,     ///< the time limit passed first
   kStuck,       ///< the robot could not reach its target
-  kViolated,    ///< an observed label left the NBA no move (the task is violated)
+  kViolated,    ///< an observed label left no run of the NBA (the task is violated)
   kFallen,      ///< a legged backend fell
 };
 
@@ -49,6 +49,11 @@ struct Outcome {
   State final_state = 0;                     ///< NBA state at the end
   long frames = 0;                           ///< camera frames processed
   double perception_ms = 0;                  ///< mean perception time per frame, milliseconds
+  int shield_interventions = 0;              ///< motion commands the shield refused
+  /// kViolated only: the letter changed because the world changed (a person
+  /// walked into the robot's disc, an object appeared beside it), not
+  /// because the robot moved.
+  bool caused_by_world = false;
 };
 
 /// Run options.
@@ -63,6 +68,7 @@ struct RunOptions {
   double pose_period = 0.5;    ///< seconds between pose events
   bool reroute = true;         ///< re-choose the NBA path after rebindings
   bool greedy = true;          ///< the greedy rule (off: follow the plan's instances)
+  bool shield = true;          ///< refuse motion that could read a letter no run can take
 };
 
 /// Runs one mission on one backend.

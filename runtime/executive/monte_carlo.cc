@@ -8,7 +8,9 @@
 #include <thread>
 
 #include "runtime/backends/kinematic_backend.h"
-#include "runtime/executive/router.h"
+#include "runtime/executive/label_field.h"
+#include "runtime/executive/nba_runs.h"
+#include "runtime/executive/product.h"
 
 namespace vrpc::executive {
 
@@ -31,7 +33,7 @@ std::uint64_t run_seed(std::uint64_t seed, int index) {
   return z ^ (z >> 31);
 }
 
-double oracle_length(const MissionModel& mission, const backends::Scenario& truth, int cycles) {
+OracleVerdict oracle(const MissionModel& mission, const backends::Scenario& truth, int cycles) {
   // The true free space: the map's, less the solid objects that stand still
   // (an extra can in a doorway closes it for the oracle too).
   world::Map map = mission.world().map();
@@ -60,30 +62,43 @@ double oracle_length(const MissionModel& mission, const backends::Scenario& trut
   NavGrid grid(*true_world, 0.1, 0.0);  // no safety margin: the oracle is optimistic
   Knowledge k(mission);
   // The true world: every prior instance where it really is (or missing),
-  // extra instances added.
+  // extra instances added; nothing left to search.
   for (const backends::SimInstance& si : truth.instances) {
     KnownInstance* known = k.find(si.id);
     if (!known) known = &k.add(si.id, si.object_class, si.position);
     known->position = si.position;
     known->missing = !si.present_at(0);
   }
-  State q = mission.initial();
-  world::Point x = truth.start.position();
-  double total = 0, reach = 0;
-  int visits = cycles > 0 ? 1 + cycles : 1;
-  for (int v = 0; v < visits; ++v) {
-    Letter travel = k.region_label(x);
-    std::optional<Route> r = route_to_acceptance(
-        mission, grid, q, x, places_from(mission, k, grid, false), travel, reach);
-    if (!r) return std::numeric_limits<double>::infinity();
-    total += r->cost;
-    q = r->steps.back().to;
-    x = r->steps.back().target.point;
-    const KnownInstance* last = k.find(r->steps.back().target.id);
-    reach = last ? 0.85 * last->radius : 0;
-    if (mission.accepting_sink(q)) break;
+  for (const world::Region& r : mission.world().map().regions) k.mark_searched(r.name);
+  LabelField field(mission, grid);
+  field.update(k);
+  Product product(mission, field, grid);
+  OracleVerdict v;
+  const world::Point x0 = truth.start.position();
+  const Letter l0 = field.at(x0).may;
+  NbaRuns runs(mission);
+  if (!runs.read(l0)) return v;  // the start's own letter breaks the task
+  Product::Start st{runs.states(), x0, l0};
+  v.feasible = product.accepting_cycle_reachable(st, SearchMode::kNone);
+  if (!v.feasible) return v;
+  if (runs.accepting_hold(l0)) {
+    v.length = 0;
+    return v;
   }
-  return total;
+  double total = 0;
+  int visits = cycles > 0 ? 1 + cycles : 1;
+  for (int i = 0; i < visits; ++i) {
+    std::optional<ProductPath> r = product.route_to_acceptance(st, SearchMode::kNone);
+    if (!r) return v;  // (cannot happen when feasible, but a length is then unknown)
+    total += r->cost;
+    const ProductNode& end = r->nodes.back();
+    const Letter l = field.label_of_cell(end.cell).may;
+    st = Product::Start{{end.q}, grid.centre(end.cell), l};
+    const automata::CubeGuard* loop = mission.guard(end.q, end.q);
+    if (mission.accepting(end.q) && loop && loop->holds(l)) break;  // may stay there forever
+  }
+  v.length = total;
+  return v;
 }
 
 std::vector<SimRun> monte_carlo(const MissionModel& mission, const backends::Scenario& base,
@@ -121,7 +136,9 @@ std::vector<SimRun> monte_carlo(const MissionModel& mission, const backends::Sce
       SimRun r;
       r.index = i;
       r.outcome = ex.run();
-      r.oracle_length = oracle_length(*own, sc, ro.cycles);
+      OracleVerdict ov = oracle(*own, sc, ro.cycles);
+      r.oracle_feasible = ov.feasible;
+      r.oracle_length = ov.length;
       r.perception_ms = r.outcome.perception_ms;
       runs[i] = r;
       std::lock_guard<std::mutex> lock(done_mu);

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -34,21 +35,34 @@ struct SimOptions {
 
 /// One run of the series.
 struct SimRun {
-  int index = 0;             ///< 0-based
-  Outcome outcome;           ///< how it ended
-  double oracle_length = 0;  ///< metres an oracle that knows the true world drives (inf: none)
-  double perception_ms = 0;  ///< mean perception time per frame
+  int index = 0;               ///< 0-based
+  Outcome outcome;             ///< how it ended
+  bool oracle_feasible = false;  ///< the true world has a way that never breaks the task
+  double oracle_length = 0;    ///< metres an oracle that knows the true world drives (inf: none)
+  double perception_ms = 0;    ///< mean perception time per frame
+};
+
+/// What an oracle that knows the true world at time 0 finds.
+struct OracleVerdict {
+  /// An accepting lasso exists in the product of the NBA with the true
+  /// world (the executive's own product, LabelField and Product, over the
+  /// true instances and free space): a way that never breaks the task.
+  bool feasible = false;
+  /// Metres to complete the run as the executive counts completion (1 +
+  /// cycles accepting visits, or fewer when one may stay forever); infinity
+  /// when not feasible.
+  double length = std::numeric_limits<double>::infinity();
 };
 
 /// The seed of run `index` of a series seeded with `seed`.
 std::uint64_t run_seed(std::uint64_t seed, int index);
 
-/// The path length of a full-knowledge oracle: the NBA path re-chosen over
-/// the true instances at time 0 (every one where it really is), as many
-/// accepting visits as the executive's completion needs (1 + cycles, or 1
-/// when the first one reaches an accepting sink). Moving people count at
-/// their start position. Infinity when the true world has no way.
-double oracle_length(const MissionModel& mission, const backends::Scenario& truth, int cycles);
+/// The full-knowledge oracle: the product of the NBA with the true world at
+/// time 0 (every instance where it really is, absent ones absent, solid
+/// objects that stand still as obstacles, no safety margin on free space),
+/// the first letter the label at the start. Moving people count at their
+/// start position.
+OracleVerdict oracle(const MissionModel& mission, const backends::Scenario& truth, int cycles);
 
 /// Runs the series; `progress(done)` is called (from the calling thread's
 /// lock) after each run. Deterministic: run i depends only on (seed, i).

@@ -24,14 +24,18 @@ struct StepTarget {
   int prop = -1;             ///< the positive proposition it satisfies (-1: none)
   std::string id;            ///< instance id (kInstance)
   std::string region;        ///< region name (kRegion, kExplore)
-  world::Point point;        ///< where to go
+  world::Point point;        ///< the instance's position, else where the letter is read
+  /// Where the plan expects the step's letter to be read (a place inside the
+  /// instance's disc, the region, ... where the whole guard holds).
+  world::Point fire;
 };
 
 /// "instance", "region", "explore" or "point".
 std::string to_string(StepTarget::Kind k);
 
 /// One reach step: from NBA state `from`, fire `edges` in order (the last
-/// one at the target), ending in `to`.
+/// one at the target), ending in `to`. An edge (q, q) is a visit of q by
+/// its self-loop (a letter read there that keeps it).
 struct PlanStep {
   State from = 0;                              ///< NBA state when the step starts
   State to = 0;                                ///< NBA state when it is done

@@ -66,16 +66,20 @@ TEST(MonteCarlo, OracleKnowsTheTrueWorld) {
   MissionModel m = testing::model_of("lab");
   backends::Scenario truth = scenario("lab_paper");  // water and bag in A, by the start
   backends::Scenario as_map = backends::scenario_from_map(truth.map);
-  double near = oracle_length(m, truth, 1);
-  double far = oracle_length(m, as_map, 1);
-  EXPECT_TRUE(std::isfinite(near));
-  EXPECT_TRUE(std::isfinite(far));
-  EXPECT_LT(near, far);  // the true objects are closer to the start than the map's
+  OracleVerdict near = oracle(m, truth, 1);
+  OracleVerdict far = oracle(m, as_map, 1);
+  EXPECT_TRUE(near.feasible);
+  EXPECT_TRUE(far.feasible);
+  EXPECT_TRUE(std::isfinite(near.length));
+  EXPECT_TRUE(std::isfinite(far.length));
+  EXPECT_LT(near.length, far.length);  // the true objects are closer to the start than the map's
   // Nothing where the task needs it: no way at all.
   backends::Scenario none = truth;
   for (backends::SimInstance& si : none.instances)
     if (si.object_class == "water") si.absent = true;
-  EXPECT_TRUE(std::isinf(oracle_length(m, none, 1)));
+  OracleVerdict no = oracle(m, none, 1);
+  EXPECT_FALSE(no.feasible);
+  EXPECT_TRUE(std::isinf(no.length));
 }
 
 }  // namespace
