@@ -29,3 +29,9 @@ target_compile_definitions(bench_locomotion PRIVATE VRPC_SOURCE_DIR="${PROJECT_S
 # AP, mAP@IoU and latency per frame (see bench/bench_detector.cc).
 add_executable(bench_detector bench_detector.cc)
 target_link_libraries(bench_detector PRIVATE vrpc_perception)
+
+# bench_search_coverage: region search by coverage on the shipped maps: observe() per frame,
+# next_viewpoint(), greedy searches per region and the choice rule (see bench/bench_search_coverage.cc).
+add_executable(bench_search_coverage bench_search_coverage.cc)
+target_link_libraries(bench_search_coverage PRIVATE vrpc_executive vrpc_backends vrpc_world)
+target_compile_definitions(bench_search_coverage PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -175,9 +175,10 @@ template <class F>
 void SearchCoverage::cast_turn(double px, double py, F&& f, double bx0, double by0, double bx1,
                                double by1) const {
   const double t_max = params_.range / res_, t_near = params_.near / res_;
+  const bool boxed = bx0 > -1e17 || by0 > -1e17 || bx1 < 1e17 || by1 < 1e17;
   bool stop = false;
   for (const Point& d : rays_) {
-    if (!segment_meets_box(px, py, d.x, d.y, t_max, bx0, by0, bx1, by1)) continue;
+    if (boxed && !segment_meets_box(px, py, d.x, d.y, t_max, bx0, by0, bx1, by1)) continue;
     bool first = true;
     walk(px, py, d.x, d.y, t_max, [&](int c, double t) {
       if (!first && block_[c]) return false;
@@ -208,26 +209,29 @@ int SearchCoverage::observe(const perception::Frame& frame) {
 
   // Per column, the nearest occluder's horizontal distance: returns higher
   // than `lim` above the floor, binned by their azimuth.
-  std::vector<double> occ(static_cast<std::size_t>(w), kInf);
-  std::vector<Eigen::Vector3d> a(static_cast<std::size_t>(w));  // R (xn, 0, 1)
+  std::vector<double> occ2(static_cast<std::size_t>(w), kInf);  // squared
+  std::vector<Eigen::Vector3d> a(static_cast<std::size_t>(w));   // R (xn, 0, 1)
   for (int u = 0; u < w; ++u) a[u] = r * Eigen::Vector3d((u + 0.5 - k.cx) / k.fx, 0, 1);
+  std::vector<double> az(static_cast<std::size_t>(w));
+  for (int u = 0; u < w; ++u) az[u] = a[u].z();
   const Eigen::Vector3d r1 = r.col(1);
+  const double zlim = floor_z + lim - cam.z();  // an occluder's height above the camera exceeds this
+  const float zmin = static_cast<float>(k.min_range), zmax = static_cast<float>(k.max_range);
   for (int v = 0; v < h; ++v) {
     const Eigen::Vector3d b = r1 * ((v + 0.5 - k.cy) / k.fy);
     const float* row = frame.depth.data() + static_cast<std::size_t>(v) * w;
     for (int u = 0; u < w; ++u) {
-      const double z = row[u];
-      if (!(z >= k.min_range && z <= k.max_range)) continue;
-      const double pz = z * (a[u].z() + b.z());
-      if (cam.z() + pz - floor_z <= lim) continue;
+      const float z = row[u];
+      if (!(z >= zmin && z <= zmax)) continue;
+      if (z * (az[u] + b.z()) <= zlim) continue;  // floor, or low
       const double px = z * (a[u].x() + b.x()), py = z * (a[u].y() + b.y());
       const double f = px * fwd.x + py * fwd.y;
       if (f <= 1e-6) continue;
       const double l = px * left.x + py * left.y;
       const double col = std::floor(k.cx - k.fx * l / f);
       if (col < 0 || col >= w) continue;
-      double& o = occ[static_cast<std::size_t>(col)];
-      o = std::min(o, std::hypot(px, py));
+      double& o = occ2[static_cast<std::size_t>(col)];
+      o = std::min(o, px * px + py * py);
     }
   }
 
@@ -253,7 +257,7 @@ int SearchCoverage::observe(const perception::Frame& frame) {
       d_near = delta > 0 ? delta / std::tan(e_hi) : 0;
       if (e_lo > 0) d_far = delta / std::tan(e_lo);
     }
-    const double d_clear = std::min({occ[u], params_.range, k.max_range, d_far});
+    const double d_clear = std::min({std::sqrt(occ2[u]), params_.range, k.max_range, d_far});
     if (d_clear <= d_near) continue;
     const double tn = (k.cx - (u + 0.5)) / k.fx;
     Point dir = fwd + tn * left;

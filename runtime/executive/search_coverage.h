@@ -60,10 +60,12 @@ struct CoverageParams {
   /// this side (the allowed, reachable cell nearest the block's centre, so
   /// narrow doorways keep theirs).
   double candidate_spacing = 0.4;
-  /// Metres of travel one viewpoint is worth (the look-around's time at
-  /// walking speed, roughly): next_viewpoint() maximizes new area /
-  /// (travel + viewpoint_cost), so a candidate at the robot's feet does not
-  /// win by a near-zero denominator.
+  /// Metres of travel a viewpoint costs besides its travel: next_viewpoint()
+  /// maximizes new area / (travel + viewpoint_cost), so a candidate at the
+  /// robot's feet does not win by a near-zero denominator. (Area per second
+  /// would be v·T_turn ≈ 0.8 m/s · 5.7 s = 4.6 m; bench_search_coverage
+  /// finds 0.5 to 10 m within 6 % of each other in total search time on the
+  /// shipped maps, and the largest new area alone 18 % slower than 2 m.)
   double viewpoint_cost = 2.0;
   /// Square metres: candidates that would add less new floor are not worth a
   /// visit (next_viewpoint() returns nothing when none adds more).
