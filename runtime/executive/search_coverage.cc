@@ -400,6 +400,25 @@ std::optional<Viewpoint> SearchCoverage::next_viewpoint(const std::string& regio
   return best;
 }
 
+double SearchCoverage::new_area(const std::string& region, int cell) const {
+  RegionState& r = regions_[region_index(region)];
+  ensure_observable(r);
+  if (r.floor.empty() || cell < 0 || cell >= w_ * h_) return 0;
+  std::vector<std::uint8_t> counted(r.floor.size(), 0);
+  int gain = 0;
+  cast_turn(
+      cell % w_ + 0.5, cell / w_ + 0.5,
+      [&](int c) {
+        auto it = std::lower_bound(r.floor.begin(), r.floor.end(), c);
+        if (it == r.floor.end() || *it != c) return true;
+        const std::size_t li = static_cast<std::size_t>(it - r.floor.begin());
+        if (r.observable[li] && !counted[li] && !seen_[c]) counted[li] = 1, ++gain;
+        return true;
+      },
+      r.bi0, r.bj0, r.bi1 + 1, r.bj1 + 1);
+  return gain * res_ * res_;
+}
+
 void SearchCoverage::mark_visited(const std::string& region, int cell) {
   regions_[region_index(region)].visited.push_back(cell);
 }

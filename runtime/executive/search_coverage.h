@@ -188,6 +188,12 @@ class SearchCoverage {
   /// construction or set_standing().
   std::optional<Viewpoint> next_viewpoint(const std::string& region,
                                           const std::vector<double>& travel) const;
+  /// Square metres of `region`'s observable floor not yet seen that a full
+  /// turn at NavGrid cell `cell` shows in the model (Viewpoint::new_area
+  /// when it was proposed): while travelling to a viewpoint, observe() may
+  /// see its floor on the way, and the executive may give the viewpoint up
+  /// (mark_visited) once this falls below min_new_area.
+  double new_area(const std::string& region, int cell) const;
   /// Records that the look-around at viewpoint cell `cell` of `region`'s
   /// search is done (or was given up): next_viewpoint() no longer proposes
   /// candidates within candidate_spacing / 2 of it, even when what it was

@@ -72,10 +72,12 @@ SearchRun greedy_search(SearchCoverage& cov, const NavGrid& grid, const std::str
   while (run.viewpoints < max_viewpoints) {
     std::optional<Viewpoint> vp = cov.next_viewpoint(region, grid.distance_field(pos));
     if (!vp) break;
+    EXPECT_NEAR(cov.new_area(region, vp->cell), vp->new_area, 1e-9);
     run.path += vp->travel;
     pos = vp->point;
     run.at.push_back(pos);
     look(pos);
+    EXPECT_LT(cov.new_area(region, vp->cell), 0.5 * vp->new_area);
     cov.mark_visited(region, vp->cell);
     ++run.viewpoints;
   }
@@ -228,6 +230,31 @@ TEST(SearchCoverage, ObserveMarksWhatTheSimulatedCameraShows) {
   // Roughly a disc of the range around the robot in room A (less the bed's shadow).
   std::printf("turn at (3, 5): %d cells seen (%.1f m²), model %d\n", seen, 0.01 * seen,
               model_cells);
+}
+
+TEST(SearchCoverage, APitchedCameraSeesTheNearFloorAndNothingBehindWalls) {
+  world::World w = world_of("hospital");
+  NavGrid grid(w);
+  Camera cam(w.map());
+  backends::CameraModel pitched;
+  pitched.pitch_deg = 20;
+  backends::SimCamera camera(pitched, cam.scene);
+  SearchCoverage level(w, grid), down(w, grid);
+  const Point at{3.0, 5.0};
+  for (const perception::Frame& f : cam.turn(at)) level.observe(f);
+  for (int k = 0; k < 26; ++k) down.observe(camera.render({at.x, at.y, 2 * M_PI * k / 26}, 0).frame);
+  int both = 0, only_down = 0, down_seen = 0;
+  for (int c = 0; c < grid.width() * grid.height(); ++c) {
+    if (!down.seen(c)) continue;
+    ++down_seen;
+    EXPECT_LT(grid.centre(c).x, 6.0);
+    (level.seen(c) ? both : only_down)++;
+  }
+  // The lowest row looks 43° down: the floor from 0.21 m ahead of the
+  // camera, which a level camera misses; the rest is the same floor.
+  EXPECT_GT(down_seen, 0.9 * level.seen_cells("A").size());
+  EXPECT_LT(only_down, 0.1 * down_seen);
+  EXPECT_GT(only_down, 0);
 }
 
 TEST(SearchCoverage, AnObjectTheMapDoesNotKnowHidesTheFloorBehindIt) {
