@@ -38,7 +38,8 @@ namespace bench = vrpc::bench;
 namespace {
 
 world::World load(const std::string& name) {
-  world::MapParse p = world::load_map_file(std::string(VRPC_SOURCE_DIR) + "/maps/" + name + ".yaml");
+  world::MapParse p =
+      world::load_map_file(std::string(VRPC_SOURCE_DIR) + "/maps/" + name + ".yaml");
   if (!p.map) {
     std::fprintf(stderr, "%s", render_to_string(p.diags).c_str());
     std::exit(2);
@@ -135,8 +136,8 @@ int main(int argc, char** argv) {
 
   std::printf("\n2. Greedy search of each region from the start (model turns | camera frames)\n");
   std::printf("%-15s %-3s %7s %7s %7s %4s %7s %6s %8s %8s %8s | %4s %7s %6s\n", "map", "reg",
-              "floor", "observ", "obs_ms", "vps", "path_m", "frac", "first_ms", "next_ms",
-              "time_s", "vps", "path_m", "frac");
+              "floor", "observ", "obs_ms", "vps", "path_m", "frac", "first_ms", "next_ms", "time_s",
+              "vps", "path_m", "frac");
   for (const char* name : maps) {
     world::World w = load(name);
     NavGrid grid(w);
@@ -155,11 +156,11 @@ int main(int argc, char** argv) {
         for (int k = 0; k < n; ++k)
           cov_f.observe(cam.render({p.x, p.y, 2 * M_PI * k / n}, 0.2 * k, &rng).frame);
       });
-      std::printf("%-15s %-3s %7.1f %7.1f %7.1f %4d %7.1f %6.3f %8.1f %8.2f %8.1f | %4d %7.1f %6.3f\n",
-                  name, r.name.c_str(), c.floor_cells * c.cell_area,
-                  c.observable_cells * c.cell_area, obs_ms, s.viewpoints, s.path, s.fraction,
-                  s.first_ms, s.later_ms, s.path / kSpeed + s.viewpoints * kTurnSeconds,
-                  f.viewpoints, f.path, f.fraction);
+      std::printf(
+          "%-15s %-3s %7.1f %7.1f %7.1f %4d %7.1f %6.3f %8.1f %8.2f %8.1f | %4d %7.1f %6.3f\n",
+          name, r.name.c_str(), c.floor_cells * c.cell_area, c.observable_cells * c.cell_area,
+          obs_ms, s.viewpoints, s.path, s.fraction, s.first_ms, s.later_ms,
+          s.path / kSpeed + s.viewpoints * kTurnSeconds, f.viewpoints, f.path, f.fraction);
     }
   }
 

@@ -210,12 +210,13 @@ int SearchCoverage::observe(const perception::Frame& frame) {
   // Per column, the nearest occluder's horizontal distance: returns higher
   // than `lim` above the floor, binned by their azimuth.
   std::vector<double> occ2(static_cast<std::size_t>(w), kInf);  // squared
-  std::vector<Eigen::Vector3d> a(static_cast<std::size_t>(w));   // R (xn, 0, 1)
+  std::vector<Eigen::Vector3d> a(static_cast<std::size_t>(w));  // R (xn, 0, 1)
   for (int u = 0; u < w; ++u) a[u] = r * Eigen::Vector3d((u + 0.5 - k.cx) / k.fx, 0, 1);
   std::vector<double> az(static_cast<std::size_t>(w));
   for (int u = 0; u < w; ++u) az[u] = a[u].z();
   const Eigen::Vector3d r1 = r.col(1);
-  const double zlim = floor_z + lim - cam.z();  // an occluder's height above the camera exceeds this
+  const double zlim =
+      floor_z + lim - cam.z();  // an occluder's height above the camera exceeds this
   const float zmin = static_cast<float>(k.min_range), zmax = static_cast<float>(k.max_range);
   for (int v = 0; v < h; ++v) {
     const Eigen::Vector3d b = r1 * ((v + 0.5 - k.cy) / k.fy);
@@ -245,7 +246,9 @@ int SearchCoverage::observe(const perception::Frame& frame) {
     // Where the point `lim` above the floor, at horizontal distance d, is
     // between the bottom and the top rows: its elevation atan2(delta, d)
     // moves monotonically toward 0 as d grows.
-    auto elevation = [](const Eigen::Vector3d& d) { return std::atan2(d.z(), std::hypot(d.x(), d.y())); };
+    auto elevation = [](const Eigen::Vector3d& d) {
+      return std::atan2(d.z(), std::hypot(d.x(), d.y()));
+    };
     const double e_lo = elevation(a[u] + b_bottom), e_hi = elevation(a[u] + b_top);
     double d_near = 0, d_far = kInf;
     if (delta < 0) {
@@ -368,8 +371,8 @@ RegionCoverage SearchCoverage::coverage(const std::string& region) const {
   out.observable_cells = r.observable_count;
   for (std::size_t i = 0; i < r.floor.size(); ++i)
     if (r.observable[i] && seen_[r.floor[i]]) ++out.seen_cells;
-  out.fraction = out.observable_cells ? static_cast<double>(out.seen_cells) / out.observable_cells
-                                      : 1.0;
+  out.fraction =
+      out.observable_cells ? static_cast<double>(out.seen_cells) / out.observable_cells : 1.0;
   return out;
 }
 
@@ -454,14 +457,13 @@ std::vector<int> SearchCoverage::observable_cells(const std::string& region) con
 bool SearchCoverage::visible(Point from, int cell) const {
   bool found = false;
   const double ci = cell % w_, cj = cell / w_;
-  cast_turn(
-      (from.x - origin_.x) / res_, (from.y - origin_.y) / res_,
-      [&](int c) {
-        if (c != cell) return true;
-        found = true;
-        return false;
-      },
-      ci, cj, ci + 1, cj + 1);
+  cast_turn((from.x - origin_.x) / res_, (from.y - origin_.y) / res_,
+            [&](int c) {
+              if (c != cell) return true;
+              found = true;
+              return false;
+            },
+            ci, cj, ci + 1, cj + 1);
   return found;
 }
 

@@ -98,11 +98,11 @@ struct Standing {
 
 /// A viewpoint next_viewpoint() proposes: go there, turn once in place.
 struct Viewpoint {
-  int cell = -1;          ///< NavGrid cell
-  world::Point point;     ///< its centre
-  double new_area = 0;    ///< m² of observable floor not yet seen that a turn there shows (model)
-  double travel = 0;      ///< metres, the travel cost given for the cell
-  double score = 0;       ///< new_area / (travel + viewpoint_cost)
+  int cell = -1;        ///< NavGrid cell
+  world::Point point;   ///< its centre
+  double new_area = 0;  ///< m² of observable floor not yet seen that a turn there shows (model)
+  double travel = 0;    ///< metres, the travel cost given for the cell
+  double score = 0;     ///< new_area / (travel + viewpoint_cost)
 };
 
 /// The coverage of one region.
@@ -225,9 +225,9 @@ class SearchCoverage {
   };
   struct RegionState {
     std::string name;
-    std::vector<int> floor;      // NavGrid cells, ascending
+    std::vector<int> floor;                  // NavGrid cells, ascending
     int bi0 = 0, bj0 = 0, bi1 = 0, bj1 = 0;  // the region's floor box, cells (inclusive)
-    std::vector<int> visited;    // viewpoint cells
+    std::vector<int> visited;                // viewpoint cells
     // Caches for the current standing.
     bool have_observable = false;
     std::vector<std::uint8_t> observable;  // per floor index
@@ -259,10 +259,10 @@ class SearchCoverage {
   std::vector<std::uint8_t> solid_;   // map solids (observe() and the model)
   std::vector<std::uint8_t> stairs_;  // stairs areas (model only)
   std::vector<std::uint8_t> floor_;
-  std::vector<std::uint8_t> block_;   // model solids: solid_ | stairs_ | blockers
-  std::vector<std::uint8_t> stand_;   // stand cells
+  std::vector<std::uint8_t> block_;  // model solids: solid_ | stairs_ | blockers
+  std::vector<std::uint8_t> stand_;  // stand cells
   std::vector<std::uint8_t> seen_;
-  std::vector<world::Point> rays_;    // unit directions of a full turn
+  std::vector<world::Point> rays_;  // unit directions of a full turn
   Standing standing_;
   mutable std::vector<RegionState> regions_;
 };

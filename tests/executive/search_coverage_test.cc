@@ -66,7 +66,8 @@ struct SearchRun {
   std::vector<Point> at;
 };
 SearchRun greedy_search(SearchCoverage& cov, const NavGrid& grid, const std::string& region,
-                        Point start, const std::function<void(Point)>& look, int max_viewpoints = 60) {
+                        Point start, const std::function<void(Point)>& look,
+                        int max_viewpoints = 60) {
   SearchRun run;
   Point pos = start;
   while (run.viewpoints < max_viewpoints) {
@@ -98,8 +99,8 @@ TEST(SearchCoverage, FloorBehindTheTableIsHiddenFromTheDoorSide) {
   world::World w = world_of_text(kTableRoom);
   NavGrid grid(w);
   SearchCoverage cov(w, grid);
-  const int behind = grid.cell_of({8.0, 3.0});   // east of the table
-  const int front = grid.cell_of({6.0, 3.0});    // west of it, in view
+  const int behind = grid.cell_of({8.0, 3.0});  // east of the table
+  const int front = grid.cell_of({6.0, 3.0});   // west of it, in view
   const int in_table = grid.cell_of({7.0, 3.0});
   const int in_wall = grid.cell_of({4.0, 1.0});
   EXPECT_TRUE(cov.floor(behind));
@@ -242,7 +243,8 @@ TEST(SearchCoverage, APitchedCameraSeesTheNearFloorAndNothingBehindWalls) {
   SearchCoverage level(w, grid), down(w, grid);
   const Point at{3.0, 5.0};
   for (const perception::Frame& f : cam.turn(at)) level.observe(f);
-  for (int k = 0; k < 26; ++k) down.observe(camera.render({at.x, at.y, 2 * M_PI * k / 26}, 0).frame);
+  for (int k = 0; k < 26; ++k)
+    down.observe(camera.render({at.x, at.y, 2 * M_PI * k / 26}, 0).frame);
   int both = 0, only_down = 0, down_seen = 0;
   for (int c = 0; c < grid.width() * grid.height(); ++c) {
     if (!down.seen(c)) continue;
@@ -288,12 +290,13 @@ TEST(SearchCoverage, GreedySearchCoversEveryRegionOfTheShippedMaps) {
     NavGrid grid(w);
     for (const world::Region& r : w.map().regions) {
       SearchCoverage cov(w, grid);
-      SearchRun run = greedy_search(cov, grid, r.name, w.start(),
-                                    [&](Point p) { cov.observe_turn(p); });
+      SearchRun run =
+          greedy_search(cov, grid, r.name, w.start(), [&](Point p) { cov.observe_turn(p); });
       RegionCoverage c = cov.coverage(r.name);
-      std::printf("%-15s %-2s floor %6.1f m² observable %6.1f m² seen %5.3f  %2d viewpoints %6.1f m\n",
-                  name, r.name.c_str(), c.floor_cells * c.cell_area,
-                  c.observable_cells * c.cell_area, c.fraction, run.viewpoints, run.path);
+      std::printf(
+          "%-15s %-2s floor %6.1f m² observable %6.1f m² seen %5.3f  %2d viewpoints %6.1f m\n",
+          name, r.name.c_str(), c.floor_cells * c.cell_area, c.observable_cells * c.cell_area,
+          c.fraction, run.viewpoints, run.path);
       EXPECT_GE(c.fraction, 0.95) << name << " " << r.name;
       EXPECT_GT(c.observable_cells, 0.9 * c.floor_cells) << name << " " << r.name;
       // About one viewpoint per 6 m² of floor at most (a 4.5 m range sees far more).
@@ -314,7 +317,8 @@ TEST(SearchCoverage, AForbiddenRoomIsSearchedFromOutsideAndNeverEntered) {
     cov.set_standing({allowed, {}});
     SearchRun run =
         greedy_search(cov, grid, region, w.start(), [&](Point p) { cov.observe_turn(p); });
-    for (Point p : run.at) EXPECT_FALSE(w.in_region(c_room, p)) << region << ": " << p.x << "," << p.y;
+    for (Point p : run.at)
+      EXPECT_FALSE(w.in_region(c_room, p)) << region << ": " << p.x << "," << p.y;
     RegionCoverage c = cov.coverage(region);
     EXPECT_GE(c.fraction, 0.95) << region;
     if (std::string(region) == "C") {
