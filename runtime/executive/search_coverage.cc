@@ -50,7 +50,7 @@ double detection_range(double focal_px, double width, double height, int min_box
 
 SearchCoverage::SearchCoverage(const world::World& world, const NavGrid& grid,
                                CoverageParams params)
-    : world_(world), grid_(grid), params_(params) {
+    : grid_(grid), params_(params) {
   w_ = grid.width();
   h_ = grid.height();
   res_ = grid.resolution();

@@ -119,10 +119,10 @@ struct RegionCoverage {
 ///
 /// Visibility model (observability, viewpoints, observe_turn()): from a
 /// point, rays in every direction (one per half cell of arc at the range:
-/// 566 at 4.5 m) walk the grid cell by cell
-/// and stop at the first *model solid* cell: a map solid (a cell any of
-/// whose four 0.05 m sub-cell centres lies in a wall, an obstacle or a
-/// blocked occupancy cell, so 5 cm thin walls are solid), a stairs area (its
+/// 566 at 4.5 m) walk the grid cell by cell and stop at the first *model
+/// solid* cell: a map solid (a cell the centre of any of whose four 0.05 m
+/// quarters lies in a wall, an obstacle or a blocked occupancy cell, so
+/// 5 cm thin walls are solid), a stairs area (its
 /// floor is at another height) or a cell whose centre is within a blocker's
 /// radius; cells crossed with their mid-crossing distance in [near, range]
 /// are visible. Floor cells are the region's cells that are not model
@@ -137,7 +137,8 @@ struct RegionCoverage {
 class SearchCoverage {
  public:
   /// Rasterizes `world`'s solids, stairs and regions on `grid`'s cells.
-  /// Both must outlive this object. Standing starts as every free cell, no blockers.
+  /// `grid` must outlive this object. Standing starts as every free cell,
+  /// no blockers.
   SearchCoverage(const world::World& world, const NavGrid& grid, CoverageParams params = {});
 
   /// The parameters.
@@ -250,7 +251,6 @@ class SearchCoverage {
   void cast_turn(double px, double py, F&& f, double bx0 = -1e18, double by0 = -1e18,
                  double bx1 = 1e18, double by1 = 1e18) const;
 
-  const world::World& world_;
   const NavGrid& grid_;
   CoverageParams params_;
   int w_ = 0, h_ = 0;
