@@ -2,11 +2,12 @@
 // search_coverage.h) on the shipped maps. Prints
 //  1. observe() per frame of the simulated camera (320 × 240, noisy depth)
 //     at random free poses of each map, and the render for comparison;
-//  2. per region, a greedy search from the map's start with the model's
-//     turns: observable floor, viewpoints, path, the fraction reached, the
-//     time of the observable floor, of the first next_viewpoint() (it builds
-//     the candidates) and of the later ones; then the same search with the
-//     camera's frames (observe() during each turn);
+//  2. per region, the fraction one turn at the free point nearest the
+//     vertex mean shows (today's exploration), and a greedy search from the
+//     map's start with the model's turns: observable floor, viewpoints, path, the fraction reached,
+//     the time of the observable floor, of the first next_viewpoint() (it builds the candidates)
+//     and of the later ones; then the same search with the camera's frames (observe() during each
+//     turn);
 //  3. the choice rule over all regions: new area / (travel + c) for several
 //     c and the largest new area alone, as viewpoints, path and the time at
 //     0.8 m/s plus 5.74 s per turn (the executive's look-around).
@@ -25,6 +26,7 @@
 #include "runtime/backends/prism_scene.h"
 #include "runtime/backends/sim_camera.h"
 #include "runtime/executive/nav_grid.h"
+#include "runtime/executive/router.h"
 #include "runtime/executive/search_coverage.h"
 
 using namespace vrpc;
@@ -135,9 +137,9 @@ int main(int argc, char** argv) {
   }
 
   std::printf("\n2. Greedy search of each region from the start (model turns | camera frames)\n");
-  std::printf("%-15s %-3s %7s %7s %7s %4s %7s %6s %8s %8s %8s | %4s %7s %6s\n", "map", "reg",
-              "floor", "observ", "obs_ms", "vps", "path_m", "frac", "first_ms", "next_ms", "time_s",
-              "vps", "path_m", "frac");
+  std::printf("%-15s %-3s %7s %7s %6s %7s %4s %7s %6s %8s %8s %8s | %4s %7s %6s\n", "map", "reg",
+              "floor", "observ", "1turn", "obs_ms", "vps", "path_m", "frac", "first_ms", "next_ms",
+              "time_s", "vps", "path_m", "frac");
   for (const char* name : maps) {
     world::World w = load(name);
     NavGrid grid(w);
@@ -148,6 +150,8 @@ int main(int argc, char** argv) {
       double t0 = bench::cpu_ms();
       executive::RegionCoverage c = cov.coverage(r.name);
       double obs_ms = bench::cpu_ms() - t0;
+      SearchCoverage one(w, grid);  // today: one turn at the free point nearest the vertex mean
+      one.observe_turn(executive::region_point(w, grid, r));
       Search s = search(cov, grid, r.name, w.start(), [&](Point p) { cov.observe_turn(p); });
       SearchCoverage cov_f(w, grid);
       std::mt19937_64 rng(9);
@@ -157,10 +161,12 @@ int main(int argc, char** argv) {
           cov_f.observe(cam.render({p.x, p.y, 2 * M_PI * k / n}, 0.2 * k, &rng).frame);
       });
       std::printf(
-          "%-15s %-3s %7.1f %7.1f %7.1f %4d %7.1f %6.3f %8.1f %8.2f %8.1f | %4d %7.1f %6.3f\n",
+          "%-15s %-3s %7.1f %7.1f %6.3f %7.1f %4d %7.1f %6.3f %8.1f %8.2f %8.1f | %4d %7.1f "
+          "%6.3f\n",
           name, r.name.c_str(), c.floor_cells * c.cell_area, c.observable_cells * c.cell_area,
-          obs_ms, s.viewpoints, s.path, s.fraction, s.first_ms, s.later_ms,
-          s.path / kSpeed + s.viewpoints * kTurnSeconds, f.viewpoints, f.path, f.fraction);
+          one.fraction_seen(r.name), obs_ms, s.viewpoints, s.path, s.fraction, s.first_ms,
+          s.later_ms, s.path / kSpeed + s.viewpoints * kTurnSeconds, f.viewpoints, f.path,
+          f.fraction);
     }
   }
 

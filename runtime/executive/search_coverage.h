@@ -64,7 +64,7 @@ struct CoverageParams {
   /// maximizes new area / (travel + viewpoint_cost), so a candidate at the
   /// robot's feet does not win by a near-zero denominator. (Area per second
   /// would be v·T_turn ≈ 0.8 m/s · 5.7 s = 4.6 m; bench_search_coverage
-  /// finds 0.5 to 10 m within 6 % of each other in total search time on the
+  /// finds 0.5 to 10 m within 7 % of each other in total search time on the
   /// shipped maps, and the largest new area alone 18 % slower than 2 m.)
   double viewpoint_cost = 2.0;
   /// Square metres: candidates that would add less new floor are not worth a
