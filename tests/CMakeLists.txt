@@ -27,7 +27,7 @@ vrpc_test_dir(control vrpc_control)
 vrpc_test_dir(backends vrpc_backends)
 vrpc_test_dir(executive vrpc_executive vrpc_verify vrpc_pipeline)
 vrpc_test_dir(report vrpc_report vrpc_pipeline)
-vrpc_test_dir(support vrpc_gen)
+vrpc_test_dir(support vrpc_gen vrpc_pipeline vrpc_verify)
 
 if(TARGET vrpc)
   add_subdirectory(cli)
