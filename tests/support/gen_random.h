@@ -30,7 +30,9 @@ class Rng {
   /// True with probability p.
   bool chance(double p) { return unit() < p; }
   /// An index into a non-empty container of `n` elements.
-  std::size_t index(std::size_t n) { return static_cast<std::size_t>(integer(0, static_cast<int>(n) - 1)); }
+  std::size_t index(std::size_t n) {
+    return static_cast<std::size_t>(integer(0, static_cast<int>(n) - 1));
+  }
   /// A fresh seed for a sub-generator (so one part's draws do not shift another's).
   std::uint64_t fork() { return engine_(); }
 

@@ -24,7 +24,8 @@ namespace {
 vrpc::world::SvgPath ring(vrpc::world::Point c, double r, const std::string& colour) {
   vrpc::world::SvgPath p{{}, colour, 0.06};
   for (int k = 0; k <= 24; ++k)
-    p.points.push_back({c.x + r * std::cos(2 * M_PI * k / 24), c.y + r * std::sin(2 * M_PI * k / 24)});
+    p.points.push_back(
+        {c.x + r * std::cos(2 * M_PI * k / 24), c.y + r * std::sin(2 * M_PI * k / 24)});
   return p;
 }
 
@@ -61,7 +62,10 @@ int main(int argc, char** argv) {
       }
     }
     for (const gen::WorldSummary::Extra& e : w.summary.extras)
-      so.paths.push_back(ring(e.position, 0.35, e.walker ? "#2ca02c" : e.hidden ? "#9467bd" : "#1f77b4"));
+      so.paths.push_back(ring(e.position, 0.35,
+                              e.walker   ? "#2ca02c"
+                              : e.hidden ? "#9467bd"
+                                         : "#1f77b4"));
     std::string svg = world::map_to_svg(*mp.map, so);
     write_file_atomically(dir + "/world.svg", svg);
     std::cout << files.map << "\n" << files.world << "\n" << dir << "/world.svg\n";

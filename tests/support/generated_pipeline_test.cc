@@ -3,10 +3,10 @@
 // `vrpc compile`'s passes and the independent verifier accepts the bundle
 // (which records the map's path and hash).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 #include "compiler/bundle/bundle.h"
 #include "compiler/pipeline/compile.h"

@@ -20,8 +20,8 @@ namespace vrpc::gen {
 
 std::vector<ClassSpec> default_classes() {
   return {
-      {"nurse", 0, 2, 1.0, true},  {"doctor", 0, 2, 1.0, true}, {"patient", 0, 2, 1.0, false},
-      {"can", 1, 3, 0.8, false},   {"bottle", 0, 2, 0.6, false}, {"bag", 0, 2, 0.6, false},
+      {"nurse", 0, 2, 1.0, true}, {"doctor", 0, 2, 1.0, true},  {"patient", 0, 2, 1.0, false},
+      {"can", 1, 3, 0.8, false},  {"bottle", 0, 2, 0.6, false}, {"bag", 0, 2, 0.6, false},
   };
 }
 
@@ -237,8 +237,9 @@ std::optional<Layout> corridor_layout(Rng& rng, const IBox& building, int target
   bool along_x = rng.chance(building.w() >= building.h() ? 0.8 : 0.2);
   int len = along_x ? building.w() : building.h();
   int depth = along_x ? building.h() : building.w();
-  int cw = std::max(u.pass + 200, floor_to(rng.uniform(o.min_corridor_width * 1000,
-                                                         o.max_corridor_width * 1000), 100));
+  int cw = std::max(
+      u.pass + 200,
+      floor_to(rng.uniform(o.min_corridor_width * 1000, o.max_corridor_width * 1000), 100));
   bool both = depth >= cw + 2 * u.min_room && rng.chance(0.6);
   if (!both && depth < cw + u.min_room) return std::nullopt;
   int c0 = 0;
@@ -392,8 +393,8 @@ IBox to_mm(const world::Box2& b) {
 /// outside the keep-out boxes of the room's doors. (Pieces touching the
 /// boundary at one place each and islands apart from everything cannot cut
 /// the floor in two; the reachability grid checks the result anyway.)
-bool piece_ok(const IBox& b, bool free_standing, const IBox& usable, const std::vector<IBox>& placed,
-              const std::vector<IBox>& keepouts, int pass) {
+bool piece_ok(const IBox& b, bool free_standing, const IBox& usable,
+              const std::vector<IBox>& placed, const std::vector<IBox>& keepouts, int pass) {
   if (b.x0 < usable.x0 || b.y0 < usable.y0 || b.x1 > usable.x1 || b.y1 > usable.y1) return false;
   const int d[4] = {b.y0 - usable.y0, usable.x1 - b.x1, usable.y1 - b.y1, b.x0 - usable.x0};
   for (int v : d)
@@ -468,7 +469,8 @@ std::vector<IPoint> union_outline_vertical(const IBox& a, const IBox& b) {
     if (dedup.empty() || p.x != dedup.back().x || p.y != dedup.back().y) dedup.push_back(p);
   std::vector<IPoint> out;  // without collinear middle vertices
   for (std::size_t i = 0; i < dedup.size(); ++i) {
-    IPoint prev = dedup[(i + dedup.size() - 1) % dedup.size()], next = dedup[(i + 1) % dedup.size()];
+    IPoint prev = dedup[(i + dedup.size() - 1) % dedup.size()],
+           next = dedup[(i + 1) % dedup.size()];
     IPoint p = dedup[i];
     long long cr = static_cast<long long>(p.x - prev.x) * (next.y - prev.y) -
                    static_cast<long long>(p.y - prev.y) * (next.x - prev.x);
@@ -479,7 +481,8 @@ std::vector<IPoint> union_outline_vertical(const IBox& a, const IBox& b) {
 
 /// The outline of two rooms that share a wall.
 std::vector<IPoint> union_outline(const IBox& a, const IBox& b, const Shared& s) {
-  if (s.vertical) return a.x1 == s.line ? union_outline_vertical(a, b) : union_outline_vertical(b, a);
+  if (s.vertical)
+    return a.x1 == s.line ? union_outline_vertical(a, b) : union_outline_vertical(b, a);
   auto tr = [](const IBox& x) { return IBox{x.y0, x.x0, x.y1, x.x1}; };
   std::vector<IPoint> out =
       a.y1 == s.line ? union_outline_vertical(tr(a), tr(b)) : union_outline_vertical(tr(b), tr(a));
@@ -497,15 +500,18 @@ world::Polygon metres(const std::vector<IPoint>& poly) {
 void check_options(const MapOptions& o) {
   auto fail = [](const std::string& m) { throw std::invalid_argument("generate_map: " + m); };
   if (!(o.min_side > 0 && o.min_side <= o.max_side)) fail("need 0 < min_side <= max_side");
-  if (o.min_room_side < 2 * o.footprint_radius + 1.0) fail("min_room_side is too small for the footprint");
+  if (o.min_room_side < 2 * o.footprint_radius + 1.0)
+    fail("min_room_side is too small for the footprint");
   if (o.min_side < o.min_room_side) fail("min_side is below min_room_side");
   if (o.min_rooms < 1 || o.max_rooms < o.min_rooms) fail("need 1 <= min_rooms <= max_rooms");
-  if (o.wall_thickness <= 0 || o.footprint_radius <= 0) fail("wall_thickness and footprint_radius must be positive");
+  if (o.wall_thickness <= 0 || o.footprint_radius <= 0)
+    fail("wall_thickness and footprint_radius must be positive");
   if (o.narrow_door_width < 2 * o.footprint_radius + 0.2)
     fail("narrow_door_width must leave the footprint 0.1 m either side");
   if (!(o.narrow_door_width <= o.min_door_width && o.min_door_width <= o.max_door_width))
     fail("need narrow_door_width <= min_door_width <= max_door_width");
-  if (o.min_corridor_width > o.max_corridor_width) fail("need min_corridor_width <= max_corridor_width");
+  if (o.min_corridor_width > o.max_corridor_width)
+    fail("need min_corridor_width <= max_corridor_width");
   for (const ClassSpec& c : o.classes) {
     double need = backends::default_shape(c.name).bounding_radius() + o.footprint_radius + 0.02;
     if (c.radius < need)
@@ -580,7 +586,8 @@ GeneratedMap generate_map(std::uint64_t seed, const MapOptions& o) {
     }
   sum.bounds = metres(lay.building);
   for (int r = 0; r < nrooms; ++r)
-    sum.rooms.push_back({"R" + std::to_string(r + 1), metres(lay.rooms[r].box), lay.rooms[r].corridor});
+    sum.rooms.push_back(
+        {"R" + std::to_string(r + 1), metres(lay.rooms[r].box), lay.rooms[r].corridor});
   for (const IDoor& d : doors) {
     MapSummary::Door sd;
     sd.room_a = d.a;
@@ -605,12 +612,15 @@ GeneratedMap generate_map(std::uint64_t seed, const MapOptions& o) {
     std::vector<IBox> keepouts;
     for (std::size_t k = 0; k < doors.size(); ++k)
       if (doors[k].a == r || doors[k].b == r)
-        keepouts.push_back(to_mm(door_keepout(sum.doors[k], sum.wall_thickness, sum.footprint_radius)));
+        keepouts.push_back(
+            to_mm(door_keepout(sum.doors[k], sum.wall_thickness, sum.footprint_radius)));
     bool corridor = lay.rooms[r].corridor;
     const auto& kinds = corridor ? corridor_kinds : room_kinds;
-    int cap = corridor ? std::min(2, static_cast<int>(o.furniture_density * std::max(b.w(), b.h()) / 8000))
-                       : std::min(o.max_furniture_per_room,
-                                  static_cast<int>(o.furniture_density * b.area() / 1e7));
+    int cap =
+        corridor
+            ? std::min(2, static_cast<int>(o.furniture_density * std::max(b.w(), b.h()) / 8000))
+            : std::min(o.max_furniture_per_room,
+                       static_cast<int>(o.furniture_density * b.area() / 1e7));
     int count = rng.integer(0, cap);
     std::vector<IBox> placed;
     for (int n = 0; n < count; ++n) {
@@ -783,14 +793,15 @@ GeneratedMap generate_map(std::uint64_t seed, const MapOptions& o) {
   }
   if (!doors.empty() && rng.chance(o.span_region_probability)) {
     const IDoor& d = doors[rng.index(doors.size())];
-    sum.regions.push_back(
-        {"S1", "suite", metres(union_outline(lay.rooms[d.a].box, lay.rooms[d.b].box, d.wall)),
-         {std::min(d.a, d.b), std::max(d.a, d.b)}});
+    sum.regions.push_back({"S1",
+                           "suite",
+                           metres(union_outline(lay.rooms[d.a].box, lay.rooms[d.b].box, d.wall)),
+                           {std::min(d.a, d.b), std::max(d.a, d.b)}});
   }
 
   // 6. The file.
   int narrow = static_cast<int>(std::count_if(sum.doors.begin(), sum.doors.end(),
-                                               [](const MapSummary::Door& d) { return d.narrow; }));
+                                              [](const MapSummary::Door& d) { return d.narrow; }));
   std::string y;
   y += "# Generated by tests/support/map_generator.h from seed " + std::to_string(seed) + " (" +
        topology_name(sum.topology) + " topology): " + std::to_string(nrooms) + " rooms, " +
@@ -812,8 +823,8 @@ GeneratedMap generate_map(std::uint64_t seed, const MapOptions& o) {
   }
   if (!sum.instances.empty()) y += "objects:\n";
   for (const MapSummary::Instance& i : sum.instances)
-    y += "  - {class: " + i.object_class + ", id: " + i.id + ", position: " +
-         fmt_point(i.position) + ", radius: " + fmt(i.radius) +
+    y += "  - {class: " + i.object_class + ", id: " + i.id +
+         ", position: " + fmt_point(i.position) + ", radius: " + fmt(i.radius) +
          ", movable: " + (i.movable ? "true" : "false") + "}   # in " + sum.rooms[i.room].name +
          "\n";
   if (!sum.declared_classes.empty()) {
@@ -823,8 +834,8 @@ GeneratedMap generate_map(std::uint64_t seed, const MapOptions& o) {
     y += "]   # no prior instance\n";
   }
   y += "robot: {footprint_radius: " + fmt(sum.footprint_radius) + "}\n";
-  y += "start: {x: " + fmt(sum.start.x) + ", y: " + fmt(sum.start.y) + ", yaw: " +
-       fmt(sum.start.yaw) + "}   # in " + sum.rooms[sum.start_room].name + "\n";
+  y += "start: {x: " + fmt(sum.start.x) + ", y: " + fmt(sum.start.y) +
+       ", yaw: " + fmt(sum.start.yaw) + "}   # in " + sum.rooms[sum.start_room].name + "\n";
   return {std::move(y), std::move(sum)};
 }
 

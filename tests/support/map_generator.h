@@ -26,10 +26,10 @@ enum class Topology {
 
 /// One object class the generator puts prior instances of.
 struct ClassSpec {
-  std::string name;    ///< the class (a mission proposition); see backends::default_shape
-  int min_count = 0;   ///< fewest prior instances
-  int max_count = 2;   ///< most prior instances; 0 instances means the class is only declared
-  double radius = 1;   ///< interaction radius of its instances, metres
+  std::string name;      ///< the class (a mission proposition); see backends::default_shape
+  int min_count = 0;     ///< fewest prior instances
+  int max_count = 2;     ///< most prior instances; 0 instances means the class is only declared
+  double radius = 1;     ///< interaction radius of its instances, metres
   bool movable = false;  ///< the `movable:` flag of its instances
 };
 
@@ -39,8 +39,8 @@ std::vector<ClassSpec> default_classes();
 
 /// What generate_map varies, with its ranges. Lengths are metres.
 struct MapOptions {
-  double min_side = 10;  ///< smallest building side
-  double max_side = 30;  ///< largest building side
+  double min_side = 10;                ///< smallest building side
+  double max_side = 30;                ///< largest building side
   Topology topology = Topology::kAny;  ///< how the building is cut
   int min_rooms = 3;                   ///< fewest rooms (a corridor counts as a room)
   int max_rooms = 9;                   ///< most rooms (fewer when the building is too small)
@@ -52,17 +52,18 @@ struct MapOptions {
   /// Clear width of a comfortable door (between the wall faces), drawn in
   /// [min_door_width, max_door_width].
   double min_door_width = 1.05;
-  double max_door_width = 1.6;  ///< see min_door_width
+  double max_door_width = 1.6;           ///< see min_door_width
   double narrow_door_probability = 0.2;  ///< per door: narrow instead of comfortable
   /// Clear width of a narrow door, drawn in [narrow_door_width, min_door_width];
   /// must leave the footprint at least 0.1 m either side (the runtime's
   /// navigation grid inflates the footprint by 0.07 m).
   double narrow_door_width = 0.95;
-  double extra_door_probability = 0.3;  ///< per wall between rooms not yet joined: a second door (a loop)
+  double extra_door_probability =
+      0.3;  ///< per wall between rooms not yet joined: a second door (a loop)
   /// Furniture pieces per 10 m² of room floor (the count per room is drawn in
   /// [0, density × area / 10], at most max_furniture_per_room).
   double furniture_density = 1.0;
-  int max_furniture_per_room = 5;  ///< see furniture_density
+  int max_furniture_per_room = 5;                      ///< see furniture_density
   std::vector<ClassSpec> classes = default_classes();  ///< prior instances to place
   /// At least this many classes end up declared without a prior instance
   /// (classes with min_count 0 are set to 0 when too few drew 0).
@@ -75,8 +76,8 @@ struct MapOptions {
 struct MapSummary {
   /// A room of the building (its region has the room's name).
   struct Room {
-    std::string name;     ///< its region's name: R1, R2, ...
-    world::Box2 box;      ///< wall centre lines around it
+    std::string name;       ///< its region's name: R1, R2, ...
+    world::Box2 box;        ///< wall centre lines around it
     bool corridor = false;  ///< the corridor of the corridor topology
   };
   /// A gap in the wall between two rooms.
@@ -89,9 +90,9 @@ struct MapSummary {
   };
   /// A furniture obstacle.
   struct Furniture {
-    std::string name;      ///< the obstacle's `name:` (kind and number, e.g. bed_3)
-    std::string kind;      ///< bed, desk, cabinet, shelf, table, corner_desk, bench
-    int room = 0;          ///< index into rooms
+    std::string name;        ///< the obstacle's `name:` (kind and number, e.g. bed_3)
+    std::string kind;        ///< bed, desk, cabinet, shelf, table, corner_desk, bench
+    int room = 0;            ///< index into rooms
     world::Polygon polygon;  ///< as written
   };
   /// A region of the map.
@@ -111,19 +112,19 @@ struct MapSummary {
     int room = 0;              ///< the room it stands in
   };
 
-  std::uint64_t seed = 0;                   ///< the seed it was generated from
-  Topology topology = Topology::kSplit;     ///< kSplit or kCorridor
-  world::Box2 bounds;                       ///< the map's bounds (the outer walls' centre lines)
-  double wall_thickness = 0.15;             ///< the map's wall thickness
-  double footprint_radius = 0.35;           ///< the robot's footprint
-  std::vector<Room> rooms;                  ///< every room, R1 first
-  std::vector<Door> doors;                  ///< every door
-  std::vector<Furniture> furniture;         ///< every obstacle
-  std::vector<Region> regions;              ///< rooms first, then doorway and suite regions
-  std::vector<Instance> instances;          ///< prior instances, file order
+  std::uint64_t seed = 0;                     ///< the seed it was generated from
+  Topology topology = Topology::kSplit;       ///< kSplit or kCorridor
+  world::Box2 bounds;                         ///< the map's bounds (the outer walls' centre lines)
+  double wall_thickness = 0.15;               ///< the map's wall thickness
+  double footprint_radius = 0.35;             ///< the robot's footprint
+  std::vector<Room> rooms;                    ///< every room, R1 first
+  std::vector<Door> doors;                    ///< every door
+  std::vector<Furniture> furniture;           ///< every obstacle
+  std::vector<Region> regions;                ///< rooms first, then doorway and suite regions
+  std::vector<Instance> instances;            ///< prior instances, file order
   std::vector<std::string> declared_classes;  ///< classes with no prior instance
-  world::Pose2 start;                       ///< the start pose
-  int start_room = 0;                       ///< the room the start is in
+  world::Pose2 start;                         ///< the start pose
+  int start_room = 0;                         ///< the room the start is in
 
   /// The index of the room whose box contains p (the first such), or -1.
   int room_at(world::Point p) const;

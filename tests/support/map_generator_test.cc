@@ -53,8 +53,10 @@ TEST(MapGenerator, LoadsWithNoDiagnosticAndEverythingIsReachable) {
     // one side to 0.6 m on the other touches nothing.
     for (const MapSummary::Door& d : s.doors) {
       world::Point c = d.centre;
-      world::Point a = d.vertical_wall ? world::Point{c.x - 0.6, c.y} : world::Point{c.x, c.y - 0.6};
-      world::Point b = d.vertical_wall ? world::Point{c.x + 0.6, c.y} : world::Point{c.x, c.y + 0.6};
+      world::Point a =
+          d.vertical_wall ? world::Point{c.x - 0.6, c.y} : world::Point{c.x, c.y - 0.6};
+      world::Point b =
+          d.vertical_wall ? world::Point{c.x + 0.6, c.y} : world::Point{c.x, c.y + 0.6};
       EXPECT_TRUE(w.is_motion_free(a, b)) << "door at (" << c.x << ", " << c.y << ")";
       EXPECT_GE(d.clear_width, 0.95 - 1e-9);
       EXPECT_LE(d.clear_width, 1.6 + 1e-9);
@@ -97,7 +99,8 @@ TEST(MapGenerator, VariesWhatItSaysItVaries) {
     for (const MapSummary::Door& d : s.doors) narrow += d.narrow;
     if (!s.furniture.empty()) ++furnished;
     for (const MapSummary::Furniture& f : s.furniture)
-      if (f.polygon.size() != 4 || (f.polygon[0].x != f.polygon[1].x && f.polygon[0].y != f.polygon[1].y))
+      if (f.polygon.size() != 4 ||
+          (f.polygon[0].x != f.polygon[1].x && f.polygon[0].y != f.polygon[1].y))
         ++rotated_or_l;
     for (const MapSummary::Region& r : s.regions) {
       doorway += r.kind == "doorway";
@@ -137,8 +140,8 @@ TEST(MapGenerator, OptionsAreHonoured) {
     EXPECT_EQ(s.bounds.height(), 16);
     EXPECT_EQ(s.rooms.size(), 5u);
     EXPECT_TRUE(s.furniture.empty());
-    EXPECT_EQ(std::count_if(s.rooms.begin(), s.rooms.end(), [](const auto& r) { return r.corridor; }),
-              1);
+    EXPECT_EQ(
+        std::count_if(s.rooms.begin(), s.rooms.end(), [](const auto& r) { return r.corridor; }), 1);
     for (const MapSummary::Door& d : s.doors) {
       EXPECT_TRUE(d.narrow);
       EXPECT_LT(d.clear_width, 1.05);

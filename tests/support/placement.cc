@@ -88,8 +88,8 @@ std::optional<world::Point> Placer::sample(int room, double r, double interactio
                                            int tries) const {
   world::Box2 in = interior(room);
   for (int t = 0; t < tries; ++t) {
-    world::Point p = round_cm({rng.uniform(in.min.x + r, in.max.x - r),
-                               rng.uniform(in.min.y + r, in.max.y - r)});
+    world::Point p = round_cm(
+        {rng.uniform(in.min.x + r, in.max.x - r), rng.uniform(in.min.y + r, in.max.y - r)});
     if (fits(room, p, r, interaction_r, others)) return p;
   }
   return std::nullopt;

@@ -108,7 +108,8 @@ GeneratedWorld generate_world(const GeneratedMap& gm, std::uint64_t seed, const 
   const MapSummary& m = gm.summary;
   world::MapLoadOptions lo;
   lo.connectivity_checks = false;
-  world::MapParse mp = world::load_map(std::make_shared<SourceFile>("<generated map>", gm.yaml), lo);
+  world::MapParse mp =
+      world::load_map(std::make_shared<SourceFile>("<generated map>", gm.yaml), lo);
   if (!mp.map)
     throw std::logic_error("generate_world: the map does not load:\n" + render_to_string(mp.diags));
   const world::World w(std::move(*mp.map));
@@ -121,7 +122,8 @@ GeneratedWorld generate_world(const GeneratedMap& gm, std::uint64_t seed, const 
 
   // 1. What happened to each prior.
   for (const MapSummary::Instance& i : m.instances) {
-    WorldSummary::Prior p{i.id, i.object_class, Fate::kKept, i.position, i.position, i.room, i.room};
+    WorldSummary::Prior p{i.id,       i.object_class, Fate::kKept, i.position,
+                          i.position, i.room,         i.room};
     double u = rng.unit();
     if (u < o.absent_probability)
       p.fate = Fate::kAbsent;
@@ -202,7 +204,8 @@ GeneratedWorld generate_world(const GeneratedMap& gm, std::uint64_t seed, const 
     int made = 0;
     for (int k = 0; k < n; ++k) {
       std::optional<std::pair<world::Point, int>> spot;
-      if (rng.chance(o.hidden_probability)) spot = hidden_spot(m, placer, shape_r, radius, discs, rng);
+      if (rng.chance(o.hidden_probability))
+        spot = hidden_spot(m, placer, shape_r, radius, discs, rng);
       int first = static_cast<int>(rng.index(nrooms));
       for (int j = 0; j < nrooms && !spot; ++j) {
         int r = (first + j) % nrooms;
@@ -281,8 +284,8 @@ GeneratedWorld generate_world(const GeneratedMap& gm, std::uint64_t seed, const 
     std::string where = "   # in " + m.rooms[e.room].name;
     if (e.hidden) where += ", hidden from its doors behind furniture";
     if (!e.walker) {
-      y += "  - {id: " + e.id + ", class: " + e.object_class + ", position: " +
-           fmt_point(e.position) + "}" + where + "\n";
+      y += "  - {id: " + e.id + ", class: " + e.object_class +
+           ", position: " + fmt_point(e.position) + "}" + where + "\n";
       continue;
     }
     const Walk& wk = walks[walk++];
@@ -290,8 +293,9 @@ GeneratedWorld generate_world(const GeneratedMap& gm, std::uint64_t seed, const 
     y += "    class: " + e.object_class + "\n";
     y += "    position: " + fmt_point(e.position) + "\n";
     y += "    route:\n";
-    y += "      waypoints: [" + fmt_point(wk.wa) + ", " + fmt_point(wk.wb) + ", {at: " +
-         fmt_point(wk.end) + ", pause: 3}, " + fmt_point(wk.wb) + ", " + fmt_point(wk.wa) + "]\n";
+    y += "      waypoints: [" + fmt_point(wk.wa) + ", " + fmt_point(wk.wb) +
+         ", {at: " + fmt_point(wk.end) + ", pause: 3}, " + fmt_point(wk.wb) + ", " +
+         fmt_point(wk.wa) + "]\n";
     y += "      speed: " + fmt(wk.speed) + "\n";
     y += "      mode: loop\n";
     y += "      start: " + fmt(wk.start) + "\n";

@@ -26,8 +26,9 @@ struct WorldOptions {
   /// At least this many priors are wrong (moved or absent) when the map has
   /// that many: the world is never exactly the map.
   int min_wrong_priors = 1;
-  double extra_probability = 0.4;  ///< per class with priors: 1..max_extras_per_class unknown instances
-  int max_extras_per_class = 2;    ///< see extra_probability
+  double extra_probability =
+      0.4;  ///< per class with priors: 1..max_extras_per_class unknown instances
+  int max_extras_per_class = 2;  ///< see extra_probability
   /// Per class declared without priors: 1..max_extras_per_class unknown
   /// instances (always, by default, so missions over it are feasible once the
   /// robot has explored).
@@ -35,9 +36,10 @@ struct WorldOptions {
   /// Every class of the map keeps at least one instance in the world (an
   /// unknown one is added when all its priors are absent).
   bool keep_every_class = true;
-  double hidden_probability = 0.5;  ///< an unknown instance is put behind furniture, out of sight of the room's doors
-  int max_walkers = 1;              ///< 0..max_walkers people (class `person`) walking through a door and back
-  double time_limit = 900;          ///< the scenario's `time_limit`, seconds
+  double hidden_probability =
+      0.5;  ///< an unknown instance is put behind furniture, out of sight of the room's doors
+  int max_walkers = 1;  ///< 0..max_walkers people (class `person`) walking through a door and back
+  double time_limit = 900;            ///< the scenario's `time_limit`, seconds
   std::string map_path = "map.yaml";  ///< the scenario's `map:` (relative to the scenario file)
 };
 
@@ -45,16 +47,16 @@ struct WorldOptions {
 struct WorldSummary {
   /// What happened to a prior instance.
   enum class Fate {
-    kKept,          ///< where the map says
-    kMovedRoom,     ///< in another room
-    kMovedWithin,   ///< elsewhere in its room, farther than its interaction radius
-    kAbsent,        ///< not in the world
+    kKept,         ///< where the map says
+    kMovedRoom,    ///< in another room
+    kMovedWithin,  ///< elsewhere in its room, farther than its interaction radius
+    kAbsent,       ///< not in the world
   };
   /// A prior instance as it really is.
   struct Prior {
-    std::string id;            ///< the map's id
-    std::string object_class;  ///< its class
-    Fate fate = Fate::kKept;   ///< what happened to it
+    std::string id;              ///< the map's id
+    std::string object_class;    ///< its class
+    Fate fate = Fate::kKept;     ///< what happened to it
     world::Point map_position;   ///< where the map says
     world::Point true_position;  ///< where it is (= map_position unless moved)
     int map_room = 0;            ///< room index of map_position

@@ -5,11 +5,11 @@
 #include "tests/support/world_generator.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <set>
 #include <string>
-#include <unistd.h>
 
 #include "compiler/world/world.h"
 #include "runtime/backends/scenario.h"
@@ -22,8 +22,8 @@ namespace {
 constexpr int kSeeds = 30;
 
 std::string temp_dir(const std::string& name) {
-  return (std::filesystem::temp_directory_path() /
-          ("vrpc_gen_test_" + std::to_string(::getpid())) / name)
+  return (std::filesystem::temp_directory_path() / ("vrpc_gen_test_" + std::to_string(::getpid())) /
+          name)
       .string();
 }
 
@@ -115,12 +115,16 @@ TEST(WorldGenerator, LoadsNextToItsMapAndTheWrongPriorsAreWrong) {
           if (d.room_a != e.room && d.room_b != e.room) continue;
           world::Point c = d.centre, in = c;
           const world::Box2& rb = ms.rooms[e.room].box;
-          if (d.vertical_wall) in.x += rb.min.x < c.x - 1e-9 ? -0.3 : 0.3;
-          else in.y += rb.min.y < c.y - 1e-9 ? -0.3 : 0.3;
+          if (d.vertical_wall)
+            in.x += rb.min.x < c.x - 1e-9 ? -0.3 : 0.3;
+          else
+            in.y += rb.min.y < c.y - 1e-9 ? -0.3 : 0.3;
           bool crossed = false;
           for (const world::Obstacle& o : w.map().obstacles)
-            crossed = crossed || !world::segment_polygon_crossings(in, e.position, o.polygon).empty();
-          EXPECT_TRUE(crossed) << e.id << " is seen from the door at (" << c.x << ", " << c.y << ")";
+            crossed =
+                crossed || !world::segment_polygon_crossings(in, e.position, o.polygon).empty();
+          EXPECT_TRUE(crossed) << e.id << " is seen from the door at (" << c.x << ", " << c.y
+                               << ")";
         }
       }
     }
@@ -159,7 +163,8 @@ TEST(WorldGenerator, OptionsAreHonoured) {
   o.max_walkers = 0;
   o.map_path = "../maps/m.yaml";
   GeneratedWorld g = generate_world(m, 1, o);
-  EXPECT_EQ(g.summary.count(WorldSummary::Fate::kAbsent), static_cast<int>(m.summary.instances.size()));
+  EXPECT_EQ(g.summary.count(WorldSummary::Fate::kAbsent),
+            static_cast<int>(m.summary.instances.size()));
   EXPECT_TRUE(g.summary.extras.empty());
   EXPECT_NE(g.yaml.find("\nmap: ../maps/m.yaml\n"), std::string::npos);
   // write_generated insists on map.yaml, since it writes the map there.
