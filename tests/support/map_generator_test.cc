@@ -153,6 +153,29 @@ TEST(MapGenerator, OptionsAreHonoured) {
   }
 }
 
+TEST(MapGenerator, CrowdedSmallBuildingsStayConnected) {
+  // Three times the furniture, many priors, small buildings with many rooms
+  // and narrow doors: the placement rules (and the pocket repair) must still
+  // leave every room and instance reachable.
+  MapOptions o;
+  o.min_side = 10;
+  o.max_side = 14;
+  o.min_rooms = 6;
+  o.max_rooms = 9;
+  o.furniture_density = 3;
+  o.max_furniture_per_room = 8;
+  o.narrow_door_probability = 0.6;
+  for (ClassSpec& c : o.classes) c.max_count = 4;
+  int pieces = 0;
+  for (std::uint64_t seed = 1; seed <= 15; ++seed) {
+    GeneratedMap g = generate_map(seed, o);
+    world::MapParse mp = load(g);
+    EXPECT_TRUE(mp.diags.empty()) << "seed " << seed << "\n" << render_to_string(mp.diags);
+    pieces += static_cast<int>(g.summary.furniture.size());
+  }
+  EXPECT_GT(pieces, 15 * 6);
+}
+
 TEST(MapGenerator, RejectsOptionsItCannotHonour) {
   MapOptions o;
   o.narrow_door_width = 0.8;  // leaves the 0.7 m footprint 5 cm either side
