@@ -26,7 +26,7 @@
 #include "runtime/backends/prism_scene.h"
 #include "runtime/backends/sim_camera.h"
 #include "runtime/executive/nav_grid.h"
-#include "runtime/executive/router.h"
+#include "runtime/executive/nav_grid.h"
 #include "runtime/executive/search_coverage.h"
 
 using namespace vrpc;

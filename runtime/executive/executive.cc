@@ -5,6 +5,7 @@
 #include <deque>
 #include <limits>
 #include <map>
+#include <queue>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -13,6 +14,7 @@
 #include "runtime/executive/label_field.h"
 #include "runtime/executive/nba_runs.h"
 #include "runtime/executive/product.h"
+#include "runtime/executive/search_coverage.h"
 #include "runtime/executive/shield.h"
 #include "runtime/perception/perception.h"
 
@@ -67,6 +69,7 @@ struct Executive::Impl {
         field(mission, grid),
         product(mission, field, grid),
         runs(mission),
+        coverage(mission.world(), grid, coverage_params(ex.opt_)),
         perception(config(), priors(mission, config())) {
     ex.knowledge_.person_classes = config().person_classes;
     envelope = ex.backend_.envelope();
@@ -79,6 +82,13 @@ struct Executive::Impl {
     perception::PerceptionConfig c;
     c.world.relocate_movables = false;
     return c;
+  }
+
+  /// The search's parameters from the run options.
+  static CoverageParams coverage_params(const RunOptions& o) {
+    CoverageParams p;
+    p.target_fraction = o.search_coverage;
+    return p;
   }
 
   /// The map's instances as perception's priors.
@@ -107,6 +117,7 @@ struct Executive::Impl {
   LabelField field;
   Product product;
   NbaRuns runs;
+  SearchCoverage coverage;
   perception::Perception perception;
   backends::MotionEnvelope envelope;
 
@@ -124,6 +135,9 @@ struct Executive::Impl {
   // Target bookkeeping for plan.front().
   double arrived_at = -1;  // time of arrival at the target, -1 when not there
   double spin_start = -1;  // exploration: time the look-around began
+  std::optional<Viewpoint> viewpoint;  // exploration: where the next look-around is
+  State standing_for = -1;             // the state the search's standing was set for
+  int viewpoints_done = 0;             // look-arounds in the current search
   /// Gate refusals of each instance since the NBA state last changed: after
   /// kMaxRefusals an instance stays missing until the next transition (it is
   /// seen, yet its label is never observed where it should be).
@@ -271,6 +285,7 @@ struct Executive::Impl {
   void reset_navigation() {
     arrived_at = -1;
     spin_start = -1;
+    viewpoint.reset();
     path.clear();
     nav_goal = {kInf, kInf};
     nav_cost = kInf;
@@ -747,7 +762,7 @@ struct Executive::Impl {
         return std::binary_search(nx.begin(), nx.end(), e->second);
       }
       case StepTarget::Kind::kExplore:
-        return d <= 0.35;
+        return viewpoint && world::distance(pos(), viewpoint->point) <= 0.35;
       default: {
         if (d <= 0.1) return true;
         std::optional<std::pair<State, State>> e = current_edge();
@@ -758,6 +773,83 @@ struct Executive::Impl {
         return std::binary_search(nx.begin(), nx.end(), e->second);
       }
     }
+  }
+
+  /// Geodesic distances (metres) from the robot over the cells it may be in
+  /// while in state `from` (infinity elsewhere).
+  std::vector<double> allowed_distances(State from) const {
+    const int n = grid.width() * grid.height();
+    std::vector<double> d(static_cast<std::size_t>(n), kInf);
+    std::optional<int> s0 = grid.nearest_free(pos(), 0.6);
+    if (!s0) return d;
+    const int here = field.class_of(*s0);
+    auto allowed = [&](int c) {
+      const int k = field.class_of(c);
+      return k == here || product.travel(k, from);
+    };
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+    d[static_cast<std::size_t>(*s0)] = 0;
+    open.push({0.0, *s0});
+    const int w = grid.width(), h = grid.height();
+    while (!open.empty()) {
+      auto [dc, c] = open.top();
+      open.pop();
+      if (dc > d[static_cast<std::size_t>(c)]) continue;
+      const int ci = c % w, cj = c / w;
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          if (!di && !dj) continue;
+          const int i = ci + di, j = cj + dj;
+          if (i < 0 || j < 0 || i >= w || j >= h) continue;
+          const int nb = j * w + i;
+          if (!grid.free(nb) || !allowed(nb)) continue;
+          if (di && dj && (!grid.free(cj * w + i) || !grid.free(j * w + ci))) continue;
+          const double nd = dc + (di && dj ? M_SQRT2 : 1.0) * grid.resolution();
+          if (nd < d[static_cast<std::size_t>(nb)]) {
+            d[static_cast<std::size_t>(nb)] = nd;
+            open.push({nd, nb});
+          }
+        }
+    }
+    return d;
+  }
+
+  /// The next viewpoint of the current search (the step's target region);
+  /// false when the region is searched (or nothing more can be seen).
+  bool choose_viewpoint() {
+    const StepTarget t = current_target();
+    if (t.kind != StepTarget::Kind::kExplore || t.region.empty()) return false;
+    if (standing_for != q) {
+      // Where the robot may stand while searching: places it may be in without leaving q.
+      Standing st;
+      const State from = q;
+      st.allowed = [this, from](int c) { return product.travel(field.class_of(c), from); };
+      for (const KnownInstance& k : ex.knowledge_.instances())
+        if (!k.missing && !is_person(k.object_class) && (k.prior || !std::isinf(k.last_seen)))
+          st.blockers.push_back({k.position, 0.2});
+      coverage.set_standing(std::move(st));
+      standing_for = q;
+    }
+    viewpoint = coverage.next_viewpoint(t.region, allowed_distances(q));
+    path.clear();
+    nav_goal = {kInf, kInf};
+    return viewpoint.has_value();
+  }
+
+  /// The search of `region` is over: searched, and the next place for the step.
+  void finish_search(const std::string& region) {
+    RegionCoverage c = coverage.coverage(region);
+    ex.knowledge_.mark_searched(region);
+    emit("searched", {{"region", region},
+                      {"coverage", round3(c.fraction)},
+                      {"observable_m2", round3(c.observable_cells * c.cell_area)},
+                      {"viewpoints", viewpoints_done}});
+    viewpoints_done = 0;
+    sync_field();
+    std::ostringstream why;
+    why << "nothing valid seen in " << region << " (" << std::lround(100 * c.fraction) << " % of its floor seen)";
+    choose_next("explore", why.str());
   }
 
   /// Gate and exploration bookkeeping at the target.
@@ -777,6 +869,20 @@ struct Executive::Impl {
         return;
       }
     }
+    if (t.kind == StepTarget::Kind::kExplore && !t.region.empty()) {
+      if (!viewpoint && !choose_viewpoint()) {
+        finish_search(t.region);
+        return;
+      }
+      // Seen on the way: a viewpoint that would add nothing is given up.
+      if (spin_start < 0 && coverage.new_area(t.region, viewpoint->cell) < coverage.params().min_new_area) {
+        coverage.mark_visited(t.region, viewpoint->cell);
+        viewpoint.reset();
+        path.clear();
+        if (!choose_viewpoint()) finish_search(t.region);
+        return;
+      }
+    }
     if (!arrived(t)) {
       arrived_at = -1;
       return;
@@ -785,13 +891,19 @@ struct Executive::Impl {
     if (t.kind == StepTarget::Kind::kExplore) {
       if (spin_start < 0) {
         spin_start = now();
-        emit("explore", {{"region", t.region}, {"at", xy(pos())}});
+        ++viewpoints_done;
+        emit("explore", {{"region", t.region},
+                         {"at", xy(pos())},
+                         {"viewpoint", viewpoints_done},
+                         {"seen", round3(coverage.fraction_seen(t.region))}});
       }
       if (now() - spin_start > 2 * M_PI / (0.8 * ex.opt_.max_yaw_rate) + 0.5) {
-        ex.knowledge_.mark_searched(t.region);
-        emit("searched", {{"region", t.region}});
-        sync_field();
-        choose_next("explore", "nothing valid seen in " + t.region);
+        coverage.mark_visited(t.region, viewpoint->cell);
+        viewpoint.reset();
+        spin_start = -1;
+        arrived_at = -1;
+        path.clear();
+        if (!choose_viewpoint()) finish_search(t.region);
       }
       return;
     }
@@ -932,8 +1044,17 @@ struct Executive::Impl {
                                                           static_cast<std::size_t>(grid.width() * grid.height()), 0);
     std::vector<std::uint8_t> clear = blocked;
     add_clearance(clear, e->first, accept, e->second);
-    std::optional<ProductPath> r = product.reach(start_here({q}), g, accept, &clear);
-    if (!r) r = product.reach(start_here({q}), g, accept, &blocked);
+    std::optional<ProductPath> r;
+    const bool to_viewpoint = t.kind == StepTarget::Kind::kExplore && viewpoint.has_value();
+    if (to_viewpoint) {
+      const int goal_cell = viewpoint->cell;
+      auto at_goal = [goal_cell](int c) { return c == goal_cell; };
+      r = product.travel(start_here({q}), q, at_goal, &clear);
+      if (!r) r = product.travel(start_here({q}), q, at_goal, &blocked);
+    } else {
+      r = product.reach(start_here({q}), g, accept, &clear);
+      if (!r) r = product.reach(start_here({q}), g, accept, &blocked);
+    }
     if (!r) return false;
     // Waypoints: the robot, then the cells' centres, shortened where the
     // straight line keeps the same letters allowed.
@@ -987,7 +1108,8 @@ struct Executive::Impl {
           pts.push_back(deeper);
       }
     }
-    const std::size_t goal_index = r->nodes.size() - 1;  // pts index of the first goal cell
+    // pts index of the first goal cell (none on the way to a viewpoint)
+    const std::size_t goal_index = to_viewpoint ? pts.size() + 1 : r->nodes.size() - 1;
     std::vector<Point> out{pts.front()};
     Letter before = letter.value_or(0);
     std::size_t i = 0;
@@ -1190,9 +1312,13 @@ struct Executive::Impl {
       reset_navigation();
       return true;
     }
-    if (tg.kind == StepTarget::Kind::kExplore) {
-      ex.knowledge_.mark_searched(tg.region);
-      sync_field();
+    if (tg.kind == StepTarget::Kind::kExplore && viewpoint) {
+      // Another viewpoint of the same search.
+      coverage.mark_visited(tg.region, viewpoint->cell);
+      reset_navigation();
+      if (choose_viewpoint()) return true;
+      finish_search(tg.region);
+      return !finished;
     }
     return choose_next("gate", "the target cannot be reached");
   }
@@ -1249,6 +1375,7 @@ void Executive::Impl::handle_frame(const perception::Frame& frame) {
   }
   if (!objects.empty())
     emit("detections", {{"objects", objects}, {"latency_us", std::lround(r.timings.total_us)}});
+  coverage.observe(frame);
   ++frames;
   perception_us += r.timings.total_us;
   sync_field();

@@ -69,6 +69,7 @@ struct RunOptions {
   bool reroute = true;         ///< re-choose the NBA path after rebindings
   bool greedy = true;          ///< the greedy rule (off: follow the plan's instances)
   bool shield = true;          ///< refuse motion that could read a letter no run can take
+  double search_coverage = 0.95;  ///< fraction of a region's observable floor a search must see
 };
 
 /// Runs one mission on one backend.

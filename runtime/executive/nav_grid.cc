@@ -212,4 +212,19 @@ double NavGrid::distance_in(const std::vector<double>& field, Point q) const {
   return field[*c] + world::distance(q, centre(*c));
 }
 
+Point region_point(const world::World& world, const NavGrid& grid, const world::Region& r) {
+  Point c{0, 0};
+  for (const Point& v : r.polygon) c = c + v;
+  c = (1.0 / r.polygon.size()) * c;
+  double best = std::numeric_limits<double>::infinity();
+  Point out = c;
+  for (int cell = 0; cell < grid.width() * grid.height(); ++cell) {
+    if (!grid.free(cell)) continue;
+    Point p = grid.centre(cell);
+    double d = world::distance(p, c);
+    if (d < best && world.in_region(r, p)) best = d, out = p;
+  }
+  return out;
+}
+
 }  // namespace vrpc::executive

@@ -66,4 +66,8 @@ class NavGrid {
   std::vector<std::uint8_t> free_;
 };
 
+/// A free point of region r for the robot to go to: the free cell of r
+/// nearest to the mean of its vertices (the mean itself when r has no free cell).
+world::Point region_point(const world::World& world, const NavGrid& grid, const world::Region& r);
+
 }  // namespace vrpc::executive

@@ -322,6 +322,28 @@ std::optional<ProductPath> Product::reach(const Start& s, const ReachGoal& g,
   return search({*start}, expand, blocked);
 }
 
+std::optional<ProductPath> Product::travel(const Start& s, State q,
+                                           const std::function<bool(int)>& goal,
+                                           const std::vector<std::uint8_t>* blocked) {
+  if (version_ != field_.version()) refresh();
+  std::optional<ProductNode> start = start_node(s, q);
+  if (!start) return std::nullopt;
+  if (goal(start->cell)) {
+    ProductPath p;
+    p.nodes.push_back(*start);
+    return p;
+  }
+  auto expand = [&](const ProductNode& u, auto&& emit) {
+    const Letter here = field_.label_of_cell(u.cell).may;
+    for_each_neighbour(grid_, u.cell, [&](int c, int cost) {
+      const int k = field_.class_of(c);
+      const PlaceLabel& l = field_.label_of_class(k);
+      if ((!u.fresh && l.may == here) || travel(k, q)) emit(ProductNode{q, c, false}, cost, -1, goal(c));
+    });
+  };
+  return search({*start}, expand, blocked);
+}
+
 bool Product::accepting_cycle_reachable(const Start& s, SearchMode mode) {
   if (version_ != field_.version()) refresh();
   // A hold at the start: an accepting state whose self-loop holds on the letter read last.

@@ -121,6 +121,11 @@ class Product {
                                    const std::function<bool(int cell, int search_prop)>& accept = {},
                                    const std::vector<std::uint8_t>* blocked = nullptr);
 
+  /// The cheapest path that stays in state `q` (every letter read on the
+  /// way keeps it by its self-loop) to a cell `goal` accepts.
+  std::optional<ProductPath> travel(const Start& s, State q, const std::function<bool(int cell)>& goal,
+                                    const std::vector<std::uint8_t>* blocked = nullptr);
+
   /// Whether an accepting lasso exists from the start with the finds `mode`
   /// allows: an accepting state whose self-loop holds where the robot can
   /// stay, or a cycle through an accepting visit.

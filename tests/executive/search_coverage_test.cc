@@ -20,7 +20,7 @@
 #include "runtime/backends/prism_scene.h"
 #include "runtime/backends/sim_camera.h"
 #include "runtime/backends/sim_detector.h"
-#include "runtime/executive/router.h"
+#include "runtime/executive/nav_grid.h"
 
 namespace vrpc::executive {
 namespace {
