@@ -1,5 +1,6 @@
 #include "verify/trace_check.h"
 
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "compiler/automata/guard.h"
@@ -85,13 +86,16 @@ TraceCheck check_trace_file(const std::string& trace_path, const std::string& bu
     return out;
   }
 
-  // Replay.
-  std::set<int> states{static_cast<int>(nba.initial)};
+  // Replay: the states every run of the NBA can be in, each with the most
+  // accepting visits of a run ending there (as the executive's NbaRuns).
+  std::map<int, int> visits{{static_cast<int>(nba.initial), 0}};
   std::optional<std::uint64_t> letter;
   int run_state = static_cast<int>(nba.initial);
   bool fired_on_letter = false;
+  const int cycles_asked = start.value("cycles", 1);
   // The executed run reads every letter: when no transition fired on the
-  // previous letter, the run stayed, so the self-loop must allow it.
+  // previous letter (and the run did not switch), it stayed, so the
+  // self-loop must allow it.
   auto check_stay = [&](const std::string& when) {
     if (!letter || fired_on_letter) return;
     const auto& self = guard[run_state][run_state];
@@ -99,6 +103,7 @@ TraceCheck check_trace_file(const std::string& trace_path, const std::string& bu
       v.violations.push_back("before the label " + when + ", the run stayed in state " +
                              std::to_string(run_state) + " on a letter its self-loop refuses");
   };
+  auto state_ok = [&](int q) { return q >= 0 && static_cast<std::size_t>(q) < n; };
   for (const json& e : events) {
     const std::string type = e["type"];
     double t = e.value("t", 0.0);
@@ -106,20 +111,26 @@ TraceCheck check_trace_file(const std::string& trace_path, const std::string& bu
         "at t=" + std::to_string(t).substr(0, std::to_string(t).find('.') + 4) + " s";
     if (type == "label") {
       std::uint64_t l = e.value("bits", std::uint64_t{0});
-      std::set<int> next;
-      for (int q : states)
+      std::map<int, int> next;
+      for (auto [q, k] : visits)
         for (std::size_t r = 0; r < n; ++r)
-          if (guard[q][r] && guard[q][r]->holds(l)) next.insert(static_cast<int>(r));
+          if (guard[q][r] && guard[q][r]->holds(l)) {
+            int nv = k + (nba.accepting[r] ? 1 : 0);
+            auto [it, fresh] = next.emplace(static_cast<int>(r), nv);
+            if (!fresh) it->second = std::max(it->second, nv);
+          }
       check_stay(when);
-      states = next;
+      if (next.empty())
+        v.violations.push_back("the label " + when + " (" + e.value("label", std::string("?")) +
+                               ") leaves no run of the NBA a transition");
+      visits = std::move(next);
       letter = l;
       fired_on_letter = false;
       ++v.letters;
     } else if (type == "transition") {
       ++v.transitions;
       int from = e.value("from", -1), to = e.value("to", -1);
-      if (from < 0 || to < 0 || static_cast<std::size_t>(from) >= n ||
-          static_cast<std::size_t>(to) >= n) {
+      if (!state_ok(from) || !state_ok(to)) {
         v.violations.push_back("transition " + when + ": state out of range");
         continue;
       }
@@ -142,7 +153,14 @@ TraceCheck check_trace_file(const std::string& trace_path, const std::string& bu
       }
       fired_on_letter = true;
       run_state = to;
-      if (nba.accepting[to]) ++v.accepting_visits;
+    } else if (type == "switch") {
+      // The executive follows another run of the NBA on the same word.
+      int to = e.value("to", -1);
+      if (!state_ok(to) || !visits.count(to))
+        v.violations.push_back("switch " + when + " to state " + std::to_string(to) +
+                               ", which no run of the NBA on the word read so far is in");
+      else
+        run_state = to, fired_on_letter = true;
     } else if (type == "outcome") {
       v.outcome = e.value("outcome", "");
     }
@@ -150,13 +168,20 @@ TraceCheck check_trace_file(const std::string& trace_path, const std::string& bu
   // A cut log may have lost the transition of its last letter.
   if (!v.outcome.empty()) check_stay("at the end");
   v.final_state = run_state;
-  v.reachable = states;
-  for (int q : states)
-    if (nba.accepting[q] && guard[q][q] && guard[q][q]->is_true()) v.good_prefix = true;
-  if (v.outcome == "completed" && !v.good_prefix && v.accepting_visits == 0)
+  for (auto [q, k] : visits) v.reachable.insert(q);
+  v.accepting_visits = visits.count(run_state) ? visits[run_state] : 0;
+  for (auto [q, k] : visits) {
+    if (!nba.accepting[q] || !guard[q][q]) continue;
+    if (guard[q][q]->is_true()) v.good_prefix = true;
+    if (letter && guard[q][q]->holds(*letter)) v.hold = true;
+  }
+  if (v.outcome == "completed" && !v.hold &&
+      !(cycles_asked > 0 && v.accepting_visits >= 1 + cycles_asked))
     v.violations.push_back(
-        "the log says 'completed' but the executed run never visited an "
-        "accepting state");
+        "the log says 'completed' but the executed run neither reached an accepting state whose "
+        "self-loop holds on its last letter nor made " +
+        std::to_string(1 + cycles_asked) + " accepting visits (it made " +
+        std::to_string(v.accepting_visits) + ")");
   out.verdict = std::move(v);
   return out;
 }

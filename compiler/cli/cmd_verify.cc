@@ -79,6 +79,8 @@ int run_verify_trace(const VerifyOptions& o, const GlobalOptions& g) {
             << "  task: "
             << (v.good_prefix ? "satisfied (the word reached an accepting state with a true "
                                 "self-loop: every continuation satisfies it)"
+                : v.hold ? "satisfied if the robot stays (an accepting state's self-loop holds on "
+                           "the last letter)"
                 : v.accepting_visits > 0 ? "not decided by a finite trace; the run kept visiting "
                                            "accepting states"
                                          : "not satisfied by this trace")
