@@ -138,6 +138,9 @@ struct Executive::Impl {
   std::optional<Viewpoint> viewpoint;  // exploration: where the next look-around is
   State standing_for = -1;             // the state the search's standing was set for
   int viewpoints_done = 0;             // look-arounds in the current search
+  int futile_turns = 0;                // look-arounds in a row that showed next to nothing
+  double seen_before_turn = 0;         // the region's fraction seen when the look-around began
+  std::vector<std::string> thorough;   // regions being searched a second time, thoroughly
   /// Gate refusals of each instance since the NBA state last changed: after
   /// kMaxRefusals an instance stays missing until the next transition (it is
   /// seen, yet its label is never observed where it should be).
@@ -156,6 +159,7 @@ struct Executive::Impl {
   double last_progress = 0;
   double no_path_since = -1;
   std::vector<DiscObstacle> obstacles;  // discs the robot's centre keeps out of (update_obstacles)
+  std::vector<DiscObstacle> tight_obstacles;  // the same, people with a small margin
   double blocked_since = -1;            // the backend has reported kBlocked since then
   double recover_until = -1;            // backing off until then
   int contacts_here = 0;                // contacts in a row near the same place
@@ -395,8 +399,29 @@ struct Executive::Impl {
     return std::nullopt;
   }
 
+  /// Before giving up: the regions searched at the usual coverage are
+  /// searched again, thoroughly (what a person hid, what the first pass left
+  /// unseen). False when every searched region was already searched so.
+  bool reopen_searched_regions() {
+    std::vector<std::string> reopen;
+    for (const std::string& r : ex.knowledge_.searched_regions())
+      if (!ex.knowledge_.exhausted(r)) reopen.push_back(r);
+    if (reopen.empty()) return false;
+    json names = json::array();
+    for (const std::string& r : reopen) {
+      ex.knowledge_.reopen(r);
+      coverage.forget_visited(r);
+      thorough.push_back(r);
+      names.push_back(r);
+    }
+    emit("research", {{"regions", names}, {"reason", "nothing left to search at the usual coverage"}});
+    sync_field();
+    return true;
+  }
+
   bool reroute_from_scratch(const std::string& why) {
     std::optional<ProductPath> r = best_route(run_states());
+    while (!r && reopen_searched_regions()) r = best_route(run_states());
     if (!r) {
       std::string states;
       for (State s : runs.states()) states += (states.empty() ? "" : ", ") + std::to_string(s);
@@ -754,8 +779,10 @@ struct Executive::Impl {
     const double d = world::distance(pos(), nav_goal);
     switch (t.kind) {
       case StepTarget::Kind::kInstance: {
-        if (d <= 0.1 || (nav_goal_deep && d <= 0.35)) return true;
-        if (world::distance(pos(), t.point) > stop_distance(t) + 0.15) return false;
+        // At the end of its path, or where the step's letter is read (by the
+        // believed instances) close enough to it or to the path's end.
+        if (d <= 0.05) return true;
+        if (d > 0.35 && world::distance(pos(), t.point) > stop_distance(t) + 0.15) return false;
         std::optional<std::pair<State, State>> e = current_edge();
         if (!e) return false;
         std::vector<State> nx = product.successors({e->first}, field.at(pos()).may);
@@ -764,13 +791,13 @@ struct Executive::Impl {
       case StepTarget::Kind::kExplore:
         return viewpoint && world::distance(pos(), viewpoint->point) <= 0.35;
       default: {
-        if (d <= 0.1) return true;
+        // Where the step's letter is read: the exact label where the robot stands.
         std::optional<std::pair<State, State>> e = current_edge();
         if (!e || d > 1.0) return false;
         const Letter here = field.at(pos()).may;
-        if (letter && here == *letter) return false;  // not a new letter
+        if (letter && here == *letter) return d <= 0.05;  // not a new letter: at the very end
         std::vector<State> nx = product.successors({e->first}, here);
-        return std::binary_search(nx.begin(), nx.end(), e->second);
+        return std::binary_search(nx.begin(), nx.end(), e->second) || d <= 0.05;
       }
     }
   }
@@ -826,11 +853,14 @@ struct Executive::Impl {
       const State from = q;
       st.allowed = [this, from](int c) { return product.travel(field.class_of(c), from); };
       for (const KnownInstance& k : ex.knowledge_.instances())
-        if (!k.missing && !is_person(k.object_class) && (k.prior || !std::isinf(k.last_seen)))
-          st.blockers.push_back({k.position, 0.2});
+        if (!k.missing && (k.prior || !std::isinf(k.last_seen)) &&
+            (!is_person(k.object_class) || (!k.moving && k.last_seen >= now() - 10.0)))
+          st.blockers.push_back({k.position, is_person(k.object_class) ? 0.25 : 0.2});
       coverage.set_standing(std::move(st));
       standing_for = q;
     }
+    const bool second = std::find(thorough.begin(), thorough.end(), t.region) != thorough.end();
+    coverage.set_target_fraction(second ? 1.0 : ex.opt_.search_coverage);
     viewpoint = coverage.next_viewpoint(t.region, allowed_distances(q));
     path.clear();
     nav_goal = {kInf, kInf};
@@ -840,12 +870,16 @@ struct Executive::Impl {
   /// The search of `region` is over: searched, and the next place for the step.
   void finish_search(const std::string& region) {
     RegionCoverage c = coverage.coverage(region);
-    ex.knowledge_.mark_searched(region);
+    if (std::find(thorough.begin(), thorough.end(), region) != thorough.end())
+      ex.knowledge_.mark_exhausted(region);
+    else
+      ex.knowledge_.mark_searched(region);
     emit("searched", {{"region", region},
                       {"coverage", round3(c.fraction)},
                       {"observable_m2", round3(c.observable_cells * c.cell_area)},
                       {"viewpoints", viewpoints_done}});
     viewpoints_done = 0;
+    futile_turns = 0;
     sync_field();
     std::ostringstream why;
     why << "nothing valid seen in " << region << " (" << std::lround(100 * c.fraction) << " % of its floor seen)";
@@ -883,7 +917,7 @@ struct Executive::Impl {
         return;
       }
     }
-    if (!arrived(t)) {
+    if (!arrived(t) || now() < recover_until) {
       arrived_at = -1;
       return;
     }
@@ -892,6 +926,7 @@ struct Executive::Impl {
       if (spin_start < 0) {
         spin_start = now();
         ++viewpoints_done;
+        seen_before_turn = coverage.fraction_seen(t.region);
         emit("explore", {{"region", t.region},
                          {"at", xy(pos())},
                          {"viewpoint", viewpoints_done},
@@ -903,7 +938,10 @@ struct Executive::Impl {
         spin_start = -1;
         arrived_at = -1;
         path.clear();
-        if (!choose_viewpoint()) finish_search(t.region);
+        // Look-arounds that show (almost) nothing new although the model said
+        // they would: the model misses an occluder; three in a row end the search.
+        futile_turns = coverage.fraction_seen(t.region) - seen_before_turn < 0.005 ? futile_turns + 1 : 0;
+        if (futile_turns >= 3 || !choose_viewpoint()) finish_search(t.region);
       }
       return;
     }
@@ -941,30 +979,47 @@ struct Executive::Impl {
 
   // ------------------------------------------------------------ motion
   /// Obstacles for the local planner: the objects seen in the last seconds
-  /// (people where they are now) and the map's fixed objects not found missing.
+  /// (people where they are now), the map's fixed objects not found missing,
+  /// and where fixed objects were seen lately (even when found missing at
+  /// their believed place: perception saw their surface there). `tight`:
+  /// the same with people kept only the footprint and 5 cm away (narrow
+  /// corridors, when the comfortable margin closes every way).
   void update_obstacles() {
     obstacles.clear();
-    double inflate = mission.world().footprint_radius() + 0.25;
+    tight_obstacles.clear();
+    const double fp = mission.world().footprint_radius();
     for (const KnownInstance& k : ex.knowledge_.instances()) {
-      if (k.missing) continue;
+      const bool person = is_person(k.object_class);
       // A person is kept where last seen: a few seconds if walking, longer if
       // resting (the camera loses people beside the robot while it turns).
-      double keep = !is_person(k.object_class) ? 30.0 : k.moving ? 1.5 : 10.0;
+      double keep = !person ? 30.0 : k.moving ? 1.5 : 10.0;
       bool recent = k.last_seen >= now() - keep;
-      bool fixed_prior = k.prior && !is_person(k.object_class);
-      if (recent || fixed_prior) obstacles.push_back({k.position, inflate});
+      bool fixed_prior = k.prior && !person;
+      if (!k.missing && (recent || fixed_prior)) {
+        obstacles.push_back({k.position, fp + 0.25});
+        tight_obstacles.push_back({k.position, fp + (person ? 0.05 : 0.25)});
+      }
       // Where it was seen, when that differs (a fixed object off its map
       // position): a point of its visible surface, so the footprint and a
       // margin keep the robot off it.
-      if (!std::isnan(k.seen_at.x) && world::distance(k.seen_at, k.position) > 0.05)
-        obstacles.push_back({k.seen_at, mission.world().footprint_radius() + 0.1});
+      if (!std::isnan(k.seen_at.x) && (world::distance(k.seen_at, k.position) > 0.05 || k.missing) &&
+          (!k.missing || (!person && recent))) {
+        obstacles.push_back({k.seen_at, fp + 0.1});
+        tight_obstacles.push_back({k.seen_at, fp + 0.1});
+      }
     }
   }
 
+  /// The obstacles of planning level `level` (0: comfortable, 1: tight, 2: none).
+  const std::vector<DiscObstacle>& obstacles_at(int level) const {
+    static const std::vector<DiscObstacle> none;
+    return level == 0 ? obstacles : level == 1 ? tight_obstacles : none;
+  }
+
   /// One byte per grid cell: inside an obstacle disc.
-  std::vector<std::uint8_t> obstacle_mask() const {
+  std::vector<std::uint8_t> obstacle_mask(const std::vector<DiscObstacle>& obs) const {
     std::vector<std::uint8_t> m(static_cast<std::size_t>(grid.width() * grid.height()), 0);
-    for (const DiscObstacle& d : obstacles) {
+    for (const DiscObstacle& d : obs) {
       int c0 = grid.cell_of({d.centre.x - d.radius, d.centre.y - d.radius});
       int c1 = grid.cell_of({d.centre.x + d.radius, d.centre.y + d.radius});
       for (int j = c0 / grid.width(); j <= c1 / grid.width(); ++j)
@@ -1009,8 +1064,8 @@ struct Executive::Impl {
   /// state `from` until, at most in its final piece, the goal letter of
   /// `from`→`to` (when `final`).
   bool segment_ok(Point a, Point b, Letter before, State from, State to, bool final,
-                  bool with_people) const {
-    if (!grid.line_free(a, b, with_people ? obstacles : std::vector<DiscObstacle>{})) return false;
+                  const std::vector<DiscObstacle>& obs) const {
+    if (!grid.line_free(a, b, obs)) return false;
     std::vector<LabelField::Piece> ps = field.pieces(a, b);
     for (std::size_t i = 0; i < ps.size(); ++i) {
       const PlaceLabel& l = ps[i].label;
@@ -1028,20 +1083,52 @@ struct Executive::Impl {
     return true;
   }
 
+  /// The cells from `from` (exclusive) to the nearest pure cell (LabelField::pure)
+  /// with the same expected letter, through such cells (at most 1 m); empty
+  /// when `from` is pure or none is near.
+  std::vector<int> to_pure_cell(int from, const std::vector<std::uint8_t>& blocked) const {
+    if (field.pure(from)) return {};
+    const Letter l = field.label_of_cell(from).may;
+    const int w = grid.width(), h = grid.height();
+    std::map<int, int> parent{{from, -1}};
+    std::deque<std::pair<int, int>> open{{from, 0}};
+    while (!open.empty()) {
+      auto [c, depth] = open.front();
+      open.pop_front();
+      if (c != from && field.pure(c)) {
+        std::vector<int> out;
+        for (int v = c; v != from; v = parent[v]) out.push_back(v);
+        std::reverse(out.begin(), out.end());
+        return out;
+      }
+      if (depth >= 10) continue;
+      const int ci = c % w, cj = c / w;
+      for (int k = 0; k < 4; ++k) {
+        const int i = ci + (k == 0) - (k == 1), j = cj + (k == 2) - (k == 3);
+        if (i < 0 || j < 0 || i >= w || j >= h) continue;
+        const int nb = j * w + i;
+        if (!grid.free(nb) || blocked[static_cast<std::size_t>(nb)] || parent.count(nb)) continue;
+        if (field.label_of_cell(nb).may != l) continue;
+        parent[nb] = c;
+        open.push_back({nb, depth + 1});
+      }
+    }
+    return {};
+  }
+
   /// Plans the path of the current step in the product: from the robot,
   /// keeping the state, to the nearest place where the step's letter is
   /// read near its target. False when there is none (with the people seen
   /// lately as obstacles when `with_people`).
-  bool plan_path(bool with_people) {
+  bool plan_path(int level) {
+    const std::vector<DiscObstacle>& obs = obstacles_at(level);
     std::optional<std::pair<State, State>> e = current_edge();
     if (!e) return false;
     const bool last_edge = edge_k + 1 == plan.front().edges.size();
     StepTarget t = plan.front().target;
     if (!last_edge) t.kind = StepTarget::Kind::kPoint;  // read on the way
     auto [g, accept] = goal_of(plan.front(), edge_k);
-    std::vector<std::uint8_t> blocked = with_people ? obstacle_mask()
-                                                    : std::vector<std::uint8_t>(
-                                                          static_cast<std::size_t>(grid.width() * grid.height()), 0);
+    std::vector<std::uint8_t> blocked = obstacle_mask(obs);
     std::vector<std::uint8_t> clear = blocked;
     add_clearance(clear, e->first, accept, e->second);
     std::optional<ProductPath> r;
@@ -1067,7 +1154,6 @@ struct Executive::Impl {
       if (const KnownInstance* k = ex.knowledge_.find(t.id)) {
         const Point end = pts.back();
         const double reach = stop_distance(t);
-        const std::vector<DiscObstacle> obs = with_people ? obstacles : std::vector<DiscObstacle>{};
         std::vector<std::pair<double, int>> cells;
         int c0 = grid.cell_of({k->position.x - reach, k->position.y - reach});
         int c1 = grid.cell_of({k->position.x + reach, k->position.y + reach});
@@ -1094,19 +1180,11 @@ struct Executive::Impl {
         }
       }
     }
-    // For a place, go a little past the first cell where the letter is read,
-    // while it stays the same (the robot stops near its goal).
-    if (t.kind == StepTarget::Kind::kRegion || t.kind == StepTarget::Kind::kPoint) {
-      const std::size_t n = pts.size();
-      Point end = pts.back(), prev = pts[n >= 2 ? n - 2 : 0];
-      double len = world::distance(prev, end);
-      if (len > 1e-9) {
-        Point deeper = end + (0.3 / len) * (end - prev);
-        std::optional<int> c = grid.nearest_free(deeper, 0.05);
-        if (c && field.at(deeper).may == field.at(end).may &&
-            grid.line_free(end, deeper, with_people ? obstacles : std::vector<DiscObstacle>{}))
-          pts.push_back(deeper);
-      }
+    // The letter is first read in a cell an edge may cross: go on, while
+    // the letter stays the same, to the nearest cell it holds all over.
+    if (!to_viewpoint) {
+      std::vector<int> more = to_pure_cell(r->nodes.back().cell, blocked);
+      for (int c : more) pts.push_back(grid.centre(c));
     }
     // pts index of the first goal cell (none on the way to a viewpoint)
     const std::size_t goal_index = to_viewpoint ? pts.size() + 1 : r->nodes.size() - 1;
@@ -1116,7 +1194,7 @@ struct Executive::Impl {
     while (i + 1 < pts.size()) {
       std::size_t j = i + 1;
       while (j + 1 < pts.size() &&
-             segment_ok(pts[i], pts[j + 1], before, e->first, e->second, j + 1 >= goal_index, with_people))
+             segment_ok(pts[i], pts[j + 1], before, e->first, e->second, j + 1 >= goal_index, obs))
         ++j;
       out.push_back(pts[j]);
       if (j < goal_index) before = field.at(pts[j]).may;
@@ -1125,8 +1203,8 @@ struct Executive::Impl {
     path = std::move(out);
     nav_goal = path.back();
     if (std::getenv("VRPC_DEBUG_PATH")) {
-      std::fprintf(stderr, "t=%.2f plan_path q=%d edge %d->%d people=%d cost=%.2f:", now(), q, e->first,
-                   e->second, with_people, r->cost);
+      std::fprintf(stderr, "t=%.2f plan_path q=%d edge %d->%d level=%d cost=%.2f:", now(), q, e->first,
+                   e->second, level, r->cost);
       for (Point p : path) std::fprintf(stderr, " (%.2f,%.2f)", p.x, p.y);
       std::fprintf(stderr, "\n");
     }
@@ -1190,7 +1268,7 @@ struct Executive::Impl {
     // (Re)plan the path.
     if (path.empty() || now() - last_plan > 1.0 || path_version != field.version()) {
       last_plan = now();
-      if (plan_path(true) || plan_path(false)) {
+      if (plan_path(0) || plan_path(1) || plan_path(2)) {
         no_path_since = -1;
       } else {
         path.clear();
@@ -1307,11 +1385,6 @@ struct Executive::Impl {
                                       std::to_string(blocked_events) + " attempts)");
       return false;
     }
-    if (static_way) {
-      // Wait and try again: people move.
-      reset_navigation();
-      return true;
-    }
     if (tg.kind == StepTarget::Kind::kExplore && viewpoint) {
       // Another viewpoint of the same search.
       coverage.mark_visited(tg.region, viewpoint->cell);
@@ -1319,6 +1392,11 @@ struct Executive::Impl {
       if (choose_viewpoint()) return true;
       finish_search(tg.region);
       return !finished;
+    }
+    if (static_way) {
+      // Wait and try again: people move.
+      reset_navigation();
+      return true;
     }
     return choose_next("gate", "the target cannot be reached");
   }

@@ -90,6 +90,19 @@ void Knowledge::mark_searched(const std::string& region) {
   if (!searched(region)) searched_.push_back(region);
 }
 
+bool Knowledge::exhausted(const std::string& region) const {
+  return std::find(exhausted_.begin(), exhausted_.end(), region) != exhausted_.end();
+}
+
+void Knowledge::mark_exhausted(const std::string& region) {
+  mark_searched(region);
+  if (!exhausted(region)) exhausted_.push_back(region);
+}
+
+void Knowledge::reopen(const std::string& region) {
+  searched_.erase(std::remove(searched_.begin(), searched_.end(), region), searched_.end());
+}
+
 std::vector<const world::Region*> Knowledge::unsearched_regions_for(int prop) const {
   std::vector<const world::Region*> out;
   const PropInfo& p = mission_.props()[prop];

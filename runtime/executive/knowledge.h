@@ -75,6 +75,14 @@ class Knowledge {
   /// Region search bookkeeping (exploration).
   bool searched(const std::string& region) const;
   void mark_searched(const std::string& region);
+  /// Regions searched thoroughly (a second pass over what the first, at the
+  /// usual coverage, left unseen): not searched again.
+  bool exhausted(const std::string& region) const;
+  void mark_exhausted(const std::string& region);
+  /// Makes a searched region unsearched again (for a thorough pass).
+  void reopen(const std::string& region);
+  /// The regions searched so far, in the order they were.
+  const std::vector<std::string>& searched_regions() const { return searched_; }
   /// The map's regions that satisfy `prop`'s binding somewhere (all regions
   /// for an unbound object), unsearched ones only.
   std::vector<const world::Region*> unsearched_regions_for(int prop) const;
@@ -98,6 +106,7 @@ class Knowledge {
   const MissionModel& mission_;
   std::vector<KnownInstance> instances_;
   std::vector<std::string> searched_;
+  std::vector<std::string> exhausted_;
 };
 
 }  // namespace vrpc::executive

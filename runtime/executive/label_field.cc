@@ -91,6 +91,26 @@ LabelField::LabelField(const MissionModel& mission, const NavGrid& grid)
         }
       }
   }
+  // Region edges crossing cells: the region masks at the grid's vertices.
+  {
+    const int w = grid.width(), h = grid.height();
+    const double r = grid.resolution();
+    const Point o = grid.centre(0) - Point{0.5 * r, 0.5 * r};
+    std::vector<std::uint64_t> vmask(static_cast<std::size_t>((w + 1) * (h + 1)));
+    for (int j = 0; j <= h; ++j)
+      for (int i = 0; i <= w; ++i)
+        vmask[static_cast<std::size_t>(j * (w + 1) + i)] = regions_at({o.x + i * r, o.y + j * r});
+    region_mixed_.assign(static_cast<std::size_t>(n), 0);
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        const std::uint64_t m = cell_regions_[static_cast<std::size_t>(j * w + i)];
+        for (int dj = 0; dj <= 1; ++dj)
+          for (int di = 0; di <= 1; ++di)
+            if (vmask[static_cast<std::size_t>((j + dj) * (w + 1) + i + di)] != m)
+              region_mixed_[static_cast<std::size_t>(j * w + i)] = 1;
+      }
+    mixed_ = region_mixed_;
+  }
   // Until update(): the region labels alone.
   cell_class_.assign(static_cast<std::size_t>(n), 0);
   std::unordered_map<std::uint64_t, int> by_mask;
@@ -156,15 +176,23 @@ bool LabelField::update(const Knowledge& knowledge) {
   // Per cell: the disc propositions, then the class.
   const int n = grid_.width() * grid_.height();
   std::vector<Letter> disc_bits(static_cast<std::size_t>(n), 0);
+  mixed_ = region_mixed_;
+  const double half = 0.5 * grid_.resolution();
   for (const Disc& d : discs_) {
-    Point lo{d.centre.x - d.radius, d.centre.y - d.radius};
-    Point hi{d.centre.x + d.radius, d.centre.y + d.radius};
+    Point lo{d.centre.x - d.radius - half, d.centre.y - d.radius - half};
+    Point hi{d.centre.x + d.radius + half, d.centre.y + d.radius + half};
     int c0 = grid_.cell_of(lo), c1 = grid_.cell_of(hi);
     for (int j = c0 / grid_.width(); j <= c1 / grid_.width(); ++j)
       for (int i = c0 % grid_.width(); i <= c1 % grid_.width(); ++i) {
         int c = j * grid_.width() + i;
         Point q = grid_.centre(c) - d.centre;
-        if (world::dot(q, q) <= d.radius * d.radius) disc_bits[static_cast<std::size_t>(c)] |= d.props;
+        const bool in = world::dot(q, q) <= d.radius * d.radius;
+        if (in) disc_bits[static_cast<std::size_t>(c)] |= d.props;
+        for (double dx : {-half, half})
+          for (double dy : {-half, half}) {
+            Point corner{q.x + dx, q.y + dy};
+            if ((world::dot(corner, corner) <= d.radius * d.radius) != in) mixed_[static_cast<std::size_t>(c)] = 1;
+          }
       }
   }
   // Search bits depend on the region mask only: one evaluation per distinct mask.

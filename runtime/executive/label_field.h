@@ -105,6 +105,11 @@ class LabelField {
   int num_classes() const { return static_cast<int>(classes_.size()); }
   /// The label of grid cell c.
   const PlaceLabel& label_of_cell(int cell) const { return label_of_class(class_of(cell)); }
+  /// Whether the label is the same over the whole of cell c (at its centre
+  /// and its four corners: no region edge or instance circle crosses it, to
+  /// the grid's precision). A robot heading for a letter stops in a pure
+  /// cell, where the exact label is the cell's.
+  bool pure(int cell) const { return mixed_[static_cast<std::size_t>(cell)] == 0; }
   /// Changes each time update() changes a label (starts at 0).
   std::uint64_t version() const { return version_; }
 
@@ -141,6 +146,8 @@ class LabelField {
   std::vector<std::uint64_t> cell_regions_;  // per cell: map regions containing its centre
   std::vector<std::vector<int>> region_cells_;
   std::vector<world::Box2> region_boxes_;
+  std::vector<std::uint8_t> region_mixed_;  // per cell: a region edge crosses it
+  std::vector<std::uint8_t> mixed_;         // per cell: region_mixed_ or an instance circle crosses it
 
   // Dynamic part (update()).
   struct Disc {

@@ -1,6 +1,8 @@
 #include "runtime/executive/monte_carlo.h"
 
 #include <atomic>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -117,6 +119,14 @@ std::vector<SimRun> monte_carlo(const MissionModel& mission, const backends::Sce
     for (int i = next++; i < options.runs; i = next++) {
       backends::Scenario sc =
           backends::vary_scenario(base, run_seed(options.seed, i), options.variation);
+      if (const char* dbg = std::getenv("VRPC_DEBUG_SIM_RUN"); dbg && std::atoi(dbg) == i) {
+        std::lock_guard<std::mutex> lock(build_mutex());
+        for (const backends::SimInstance& si : sc.instances)
+          std::fprintf(stderr, "run %d: %s %s at (%.3f, %.3f)%s%s appear %.1f vanish %.1f\n", i,
+                       si.id.c_str(), si.object_class.c_str(), si.position.x, si.position.y,
+                       si.absent ? " absent" : "", si.route ? " walks" : "", si.appear_time,
+                       si.vanish_time);
+      }
       std::unique_ptr<backends::Backend> backend;
       {
         std::lock_guard<std::mutex> lock(build_mutex());

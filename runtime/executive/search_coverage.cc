@@ -432,6 +432,10 @@ void SearchCoverage::reset(const std::string& region) {
   r.visited.clear();
 }
 
+void SearchCoverage::forget_visited(const std::string& region) {
+  regions_[region_index(region)].visited.clear();
+}
+
 void SearchCoverage::reset_all() {
   std::fill(seen_.begin(), seen_.end(), 0);
   for (RegionState& r : regions_) r.visited.clear();

@@ -143,6 +143,9 @@ class SearchCoverage {
 
   /// The parameters.
   const CoverageParams& params() const { return params_; }
+  /// Changes the target fraction (a second, thorough pass uses 1: every
+  /// observable cell, until no viewpoint adds min_new_area).
+  void set_target_fraction(double f) { params_.target_fraction = f; }
   /// The grid.
   const NavGrid& grid() const { return grid_; }
 
@@ -205,6 +208,9 @@ class SearchCoverage {
   /// Forgets what was seen in `region` (its floor cells: overlapping regions
   /// lose them too) and its visited viewpoints.
   void reset(const std::string& region);
+  /// Forgets the region's visited viewpoints, keeping what was seen (a
+  /// second pass may look again from where a person stood in the way).
+  void forget_visited(const std::string& region);
   /// Forgets everything seen and visited.
   void reset_all();
 
