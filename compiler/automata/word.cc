@@ -35,4 +35,11 @@ std::string to_string(const LassoWord& w) {
   return out;
 }
 
+std::string letter_set_string(Letter l, const std::vector<ltl::Formula>& aps) {
+  std::string out;
+  for (std::size_t i = 0; i < aps.size(); ++i)
+    if ((l >> i) & 1U) out += (out.empty() ? "" : ", ") + ltl::ap_to_string(aps[i].prop());
+  return "{" + out + "}";
+}
+
 }  // namespace vrpc::automata

@@ -27,4 +27,7 @@ struct LassoWord {
 /// Spot's word syntax: `a & !b; c; cycle{!a & b}` (letters as full cubes).
 std::string to_string(const LassoWord& w);
 
+/// A letter as the set of its true propositions: `{D}`, `{A, nurse}`, `{}`.
+std::string letter_set_string(Letter l, const std::vector<ltl::Formula>& aps);
+
 }  // namespace vrpc::automata
