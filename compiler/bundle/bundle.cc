@@ -51,6 +51,11 @@ std::string to_json(const Bundle& b) {
     for (auto [a, c] : g.edges) edges.push_back({a, c});
     o["edges"] = edges;
     o["guard"] = g.guard;
+    ordered_json fired = ordered_json::array();
+    for (const FiredEdge& f : g.fired)
+      fired.push_back({{"from", f.from}, {"to", f.to}, {"guard", f.guard}, {"letter", f.letter},
+                       {"at", xy(f.at)}});
+    o["fired"] = fired;
     ordered_json ts = ordered_json::array();
     for (const Target& t : g.targets) {
       ordered_json to = {{"kind", t.kind}, {"name", t.name}};
@@ -234,6 +239,22 @@ BundleRead parse_bundle(std::shared_ptr<const SourceFile> src) {
         }
       }
       g.guard = rd.str(o, p, "guard");
+      if (o.contains("fired"))  // optional: bundles written before it existed lack it
+        if (auto* fs = rd.array(o, p, "fired"))
+          for (std::size_t k = 0; k < fs->size(); ++k) {
+            std::string fp = p + ".fired[" + std::to_string(k) + "]";
+            const ordered_json& f = (*fs)[k];
+            FiredEdge fe;
+            fe.from = rd.integer(f, fp, "from");
+            fe.to = rd.integer(f, fp, "to");
+            fe.guard = rd.str(f, fp, "guard");
+            fe.letter = rd.integer(f, fp, "letter");
+            if (f.contains("at"))
+              fe.at = rd.xy(f["at"], fp + ".at");
+            else
+              rd.fail(fp + ".at", "is missing");
+            g.fired.push_back(fe);
+          }
       if (auto* ts = rd.array(o, p, "targets"))
         for (std::size_t k = 0; k < ts->size(); ++k) {
           std::string tp = p + ".targets[" + std::to_string(k) + "]";

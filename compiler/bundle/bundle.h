@@ -55,10 +55,20 @@ struct Lasso {
 
 /// What a subgoal goes to.
 struct Target {
-  std::string kind;          ///< "region", "instance" or "none" (only negations / hold)
+  std::string kind;          ///< "region", "instance", "explore" or "none" (only negations / hold)
   std::string name;          ///< region name or instance id
   std::string object_class;  ///< instances: the class
   XY position;               ///< region: the planned entry point; instance: its prior position
+};
+
+/// One NBA edge a subgoal takes, with the letter of the lasso's word that
+/// takes it (docs/BUNDLE.md, "Subgoals").
+struct FiredEdge {
+  int from = 0;       ///< NBA source state
+  int to = 0;         ///< NBA destination state
+  std::string guard;  ///< the cube of the edge's guard that the letter satisfies (Spot syntax)
+  int letter = 0;     ///< the letter's index in the lasso's word u·v (0 is L(start))
+  XY at;              ///< where that letter is read
 };
 
 /// One reach subgoal (compiler/planner/decompose.h).
@@ -68,7 +78,12 @@ struct Subgoal {
   int from = 0;                           ///< NBA source state
   int to = 0;                             ///< NBA target state
   std::vector<std::pair<int, int>> edges; ///< NBA edges fired at the target
-  std::string guard;                      ///< the literals the edges need (Spot syntax)
+  /// The cube the label read at `locate` satisfies: the cube of the first
+  /// edge fired there (Spot syntax; `1` for a hold subgoal).
+  std::string guard;
+  /// Every edge taken, in order, with its letter (empty in bundles written
+  /// before the field existed; `edges` lists the same pairs).
+  std::vector<FiredEdge> fired;
   std::vector<Target> targets;            ///< what makes the guard true (one per positive proposition)
   std::vector<std::string> avoid;         ///< propositions to keep false on the way (self-loop of `from`)
   bool must_fire_immediately = false;     ///< `from` has no self-loop

@@ -76,7 +76,19 @@ int run_compile(const CompileCliOptions& o, const GlobalOptions& g) {
      << b.lasso.cost << " m (prefix " << b.lasso.prefix_cost << " m + " << b.lasso.beta
      << " x suffix " << b.lasso.suffix_cost << " m), " << b.subgoals.size() << " subgoals, "
      << static_cast<long long>(b.planner.stats.at("iterations")) << " iterations in "
-     << b.planner.stats.at("seconds") << " s\n  bundle written to " << o.output << '\n';
+     << b.planner.stats.at("seconds") << " s\n";
+  if (!r.explored.empty()) {
+    std::string props, relying;
+    for (const std::string& p : r.explored) props += (props.empty() ? "" : ", ") + p;
+    for (const bundle::Subgoal& s : b.subgoals)
+      if (s.relies_on_exploration) relying += (relying.empty() ? "" : ", ") + std::to_string(s.index);
+    ss << "  planned by exploration: " << props
+       << " (no qualifying prior instance: taken to hold wherever the binding holds); "
+       << (relying.empty() ? std::string("no subgoal relies on it")
+                           : "subgoals relying on it: " + relying)
+       << '\n';
+  }
+  ss << "  bundle written to " << o.output << '\n';
   std::cout << ss.str();
   return kOk;
 }

@@ -29,6 +29,13 @@ std::string mask_names(Letter m, const std::vector<ltl::Formula>& props, bool ne
 
 bundle::XY xy(planner::Point p) { return {p.x, p.y}; }
 
+/// A cube in Spot syntax: the positive literals, then the negated ones
+/// (`doctor & !C`), `1` when empty.
+std::string cube_string(const automata::Cube& c, const std::vector<ltl::Formula>& props) {
+  std::string pos = mask_names(c.pos, props), neg = mask_names(c.neg, props, true);
+  return pos.empty() ? (neg.empty() ? "1" : neg) : (neg.empty() ? pos : pos + " & " + neg);
+}
+
 }  // namespace
 
 CompileResult compile(const CompileOptions& opts, const Progress& progress) {
@@ -61,6 +68,8 @@ CompileResult compile(const CompileOptions& opts, const Progress& progress) {
     r.diags.error(spec_src, mission.task_span, e.what());
     return r;
   }
+  for (std::size_t i = 0; i < ws->props().size(); ++i)
+    if (ws->exploring(i)) r.explored.push_back(ltl::to_string(ws->props()[i]));
   planner::TlRrtStar tl(nba, *ws, world.start(), opts.params);
   planner::PlanStatus status = planner::PlanStatus::kTimeout;
   {
@@ -125,11 +134,14 @@ CompileResult compile(const CompileOptions& opts, const Progress& progress) {
     s.phase = g.phase == planner::Phase::kPrefix ? "prefix" : "suffix";
     s.from = static_cast<int>(g.from);
     s.to = static_cast<int>(g.to);
-    for (auto [a, c] : g.edges) s.edges.emplace_back(static_cast<int>(a), static_cast<int>(c));
-    std::string pos = mask_names(g.need.pos, props), neg = mask_names(g.need.neg, props, true);
-    s.guard = pos.empty() ? (neg.empty() ? "1" : neg) : (neg.empty() ? pos : pos + " & " + neg);
+    for (const planner::FiredEdge& f : g.fired) {
+      s.edges.emplace_back(static_cast<int>(f.from), static_cast<int>(f.to));
+      s.fired.push_back({static_cast<int>(f.from), static_cast<int>(f.to), cube_string(f.cube, props),
+                         static_cast<int>(f.letter), xy(f.at)});
+    }
+    s.guard = cube_string(g.guard, props);
     for (std::size_t i = 0; i < props.size(); ++i) {
-      if (!((g.need.pos >> i) & 1)) continue;
+      if (!((g.targets >> i) & 1)) continue;
       bundle::Target t;
       const ltl::Proposition& p = props[i].prop();
       if (const world::Region* reg = ws->labeling().region_of(i)) {

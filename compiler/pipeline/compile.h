@@ -38,6 +38,9 @@ struct CompileResult {
   std::optional<bundle::Bundle> bundle;   ///< the bundle when outcome == kBundle
   planner::PlanStatus status = planner::PlanStatus::kTimeout;  ///< the planner's status
   std::string explanation;                ///< why there is no plan
+  /// The propositions planned by exploration (no qualifying prior instance:
+  /// taken to hold wherever their binding holds), in Spot syntax.
+  std::vector<std::string> explored;
 };
 
 /// Called between planning rounds with the planner's counters and the best

@@ -82,13 +82,29 @@ std::vector<Subgoal> decompose(const Lasso& lasso, const NbaView& nba, const Wor
   LassoRun run = replay(lasso, nba, ws);
   std::vector<Subgoal> out;
 
-  auto self_loop_avoid = [&](StateId q, Subgoal& g) {
+  // The propositions the self-loop of q forbids: every cube negates them.
+  auto forbidden = [&](StateId q) -> Letter {
     const NbaView::Edge* loop = edge(nba, q, q);
-    g.from_has_self_loop = loop != nullptr;
-    if (!loop) return;
+    if (!loop || loop->guard.cubes.empty()) return 0;
     Letter forbid = ~Letter{0};
     for (const automata::Cube& c : loop->guard.cubes) forbid &= c.neg;
-    g.avoid = loop->guard.cubes.empty() ? 0 : forbid;
+    return forbid;
+  };
+  // The cube of edge a->b that letter l satisfies: fewest positive
+  // literals (fewest things to go to), then fewest literals, then first.
+  auto cube_of = [&](StateId a, StateId b, Letter l) {
+    automata::Cube best;
+    bool found = false;
+    if (const NbaView::Edge* e = edge(nba, a, b))
+      for (const automata::Cube& c : e->guard.cubes) {
+        if (!c.holds(l)) continue;
+        auto key = [](const automata::Cube& x) {
+          return std::pair{__builtin_popcountll(x.pos), __builtin_popcountll(x.pos | x.neg)};
+        };
+        if (!found || key(c) < key(best)) best = c, found = true;
+      }
+    if (!found) throw std::logic_error("decompose: a letter takes an edge no cube of which holds");
+    return best;
   };
 
   // Walk the prefix letters then one cycle's, from the initial state; cut
@@ -103,10 +119,10 @@ std::vector<Subgoal> decompose(const Lasso& lasso, const NbaView& nba, const Wor
   Subgoal cur;
   auto begin = [&](StateId from, Point at) {
     cur = Subgoal{};
-    cur.from = cur.to = from;
+    cur.from = cur.to = cur.waits_in = from;
     cur.start = at;
     cur.path = {at};
-    self_loop_avoid(from, cur);
+    cur.from_has_self_loop = edge(nba, from, from) != nullptr;
   };
   begin(nba.initial(), lasso.prefix[0].x);
   StateId prev = nba.initial();
@@ -124,34 +140,32 @@ std::vector<Subgoal> decompose(const Lasso& lasso, const NbaView& nba, const Wor
     if (s != prev) {
       if (!open_change) {
         cur.locate = w.at;
-        cur.label = w.label;
         cur.phase = j < prefix_len ? Phase::kPrefix : Phase::kSuffix;
         if (j >= prefix_len) ++suffix_changes;
       }
-      cur.edges.emplace_back(prev, s);
+      cur.fired.push_back({prev, s, cube_of(prev, s, w.label), w.label, j, w.at});
       cur.to = s;
-      if (const NbaView::Edge* e = edge(nba, prev, s))
-        for (const automata::Cube& c : e->guard.cubes)
-          if (c.holds(w.label)) {
-            cur.need.pos |= c.pos;
-            cur.need.neg |= c.neg;
-            break;
-          }
       open_change = true;
     }
     prev = s;
   }
   if (open_change) out.push_back(cur);
   // A step that needs no proposition true (only negations: "leave the
-  // nurse") has nothing to go to: fold it into the step after it.
+  // nurse") has nothing to go to: fold it into the step after it. Its edges
+  // fire on the way, where their letters are read; the next step's firing
+  // at its `locate` stays what its guard describes.
+  auto negations_only = [](const Subgoal& g) {
+    return std::all_of(g.fired.begin(), g.fired.end(),
+                       [](const FiredEdge& e) { return e.cube.pos == 0; });
+  };
   for (std::size_t i = 0; i + 1 < out.size();) {
-    if (out[i].need.pos != 0 || out[i + 1].phase != out[i].phase) {
+    if (!negations_only(out[i]) || out[i + 1].phase != out[i].phase) {
       ++i;
       continue;
     }
     Subgoal& next = out[i + 1];
-    next.edges.insert(next.edges.begin(), out[i].edges.begin(), out[i].edges.end());
-    next.need.neg |= out[i].need.neg & ~next.need.pos;
+    next.fired.insert(next.fired.begin(), out[i].fired.begin(), out[i].fired.end());
+    next.fire += out[i].fired.size();
     next.from = out[i].from;
     next.from_has_self_loop = out[i].from_has_self_loop;
     std::vector<Point> path = out[i].path;
@@ -161,20 +175,28 @@ std::vector<Subgoal> decompose(const Lasso& lasso, const NbaView& nba, const Wor
     next.start = out[i].start;
     out.erase(out.begin() + static_cast<std::ptrdiff_t>(i));
   }
-  // What the step goes to is not something to avoid on the way.
-  for (Subgoal& g : out) g.avoid &= ~g.need.pos;
+  for (Subgoal& g : out) {
+    const FiredEdge& f = g.fired[g.fire];
+    g.guard = f.cube;
+    g.label = f.label;
+    g.waits_in = f.from;
+    for (std::size_t k = g.fire; k < g.fired.size(); ++k) g.targets |= g.fired[k].cube.pos;
+    // What the step goes to is not something to avoid on the way.
+    g.avoid = forbidden(g.waits_in) & ~g.targets;
+  }
   if (suffix_changes == 0) {  // the cycle never changes state: hold it
     StateId q = run.prefix_states.back();
     Subgoal hold;
     hold.phase = Phase::kSuffix;
-    hold.from = hold.to = q;
+    hold.from = hold.to = hold.waits_in = q;
     hold.start = out.empty() ? lasso.prefix[0].x : out.back().locate;
     hold.locate = lasso.suffix[0].x;
     hold.path = {hold.start};
     for (const LassoStep& st : lasso.suffix)
       if (distance(hold.path.back(), st.x) > 1e-9) hold.path.push_back(st.x);
     hold.label = ws.label(hold.locate);
-    self_loop_avoid(q, hold);
+    hold.from_has_self_loop = edge(nba, q, q) != nullptr;
+    hold.avoid = forbidden(q);
     out.push_back(hold);
   }
   return out;

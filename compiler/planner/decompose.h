@@ -17,20 +17,41 @@ namespace vrpc::planner {
 /// Which part of the lasso a subgoal belongs to.
 enum class Phase { kPrefix, kSuffix };
 
+/// One NBA edge taken along a subgoal, with the letter that takes it.
+struct FiredEdge {
+  automata::StateId from = 0;  ///< source state
+  automata::StateId to = 0;    ///< destination state
+  automata::Cube cube;         ///< the cube of the edge's guard that `label` satisfies
+  automata::Letter label = 0;  ///< the letter that fires it
+  std::size_t letter = 0;      ///< that letter's index in the lasso's word u·v (0 is L(start))
+  Point at;                    ///< where that letter is read
+};
+
 /// One reach subgoal: travel from `start` while the NBA stays in `from`
 /// (never making an `avoid` proposition true), until the label at `locate`
-/// takes the NBA along `edges` to `to`.
+/// takes the NBA along the fired edges to `to`.
+///
+/// `fired` lists every edge in order: first those of negation-only steps
+/// folded into this one ("leave the nurse": they fire on the way, where
+/// their letters are read), then those read at `locate` (more than one when
+/// several letters are read at the same place, as at a waypoint on a region
+/// boundary). `fired[fire]` is the first edge read at `locate`; the guard
+/// is its cube: one satisfiable cube of that edge's guard, true on the
+/// planned letter there.
 struct Subgoal {
   Phase phase = Phase::kPrefix;       ///< prefix (once) or suffix (repeated)
   automata::StateId from = 0;         ///< NBA source state q_i
   automata::StateId to = 0;           ///< NBA target state q_i+1
-  /// The NBA edges taken at `locate` (more than one when zero-length steps
-  /// merged: the same place fires several transitions in a row).
-  std::vector<std::pair<automata::StateId, automata::StateId>> edges;
-  automata::Letter label = 0;         ///< the planned label at `locate`
-  automata::Cube need;                ///< literals the edges' guards require of that label
-  automata::Letter avoid = 0;         ///< propositions the self-loop of `from` forbids
-  bool from_has_self_loop = true;     ///< false: the transition must happen at the next letter
+  std::vector<FiredEdge> fired;       ///< the edges taken, in order (empty for a hold subgoal)
+  std::size_t fire = 0;               ///< index in `fired` of the first edge read at `locate`
+  automata::Cube guard;               ///< fired[fire].cube (the empty cube for a hold subgoal)
+  automata::Letter label = 0;         ///< the planned letter at `locate` (fired[fire].label)
+  automata::Letter targets = 0;       ///< positive propositions of the cubes read at `locate`
+  /// The state the NBA waits in while the robot travels to `locate`
+  /// (fired[fire].from; `from` unless negation-only steps were folded in).
+  automata::StateId waits_in = 0;
+  automata::Letter avoid = 0;         ///< propositions the self-loop of `waits_in` forbids, targets excepted
+  bool from_has_self_loop = true;     ///< false: the first edge must fire at the next letter
   Point start;                       ///< where the subgoal begins
   Point locate;                      ///< where the firing label is first read (the target point)
   std::vector<Point> path;           ///< planned waypoints from start to locate

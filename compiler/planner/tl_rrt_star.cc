@@ -195,6 +195,20 @@ struct TlRrtStar::Impl {
   std::string explain() const {
     std::ostringstream ss;
     if (!start_valid) return "the start position is in collision or outside the map";
+    if (!feasible && view.distance_to_acceptance(view.initial()) != kUnreachable) {
+      // The automaton could accept from its initial state, but not after
+      // the first letter the robot reads: the label where it starts.
+      const std::string l = automata::letter_set_string(ws.label(start), ws.props());
+      if (roots.empty())
+        return "the start's label " + l +
+               " is refused by the automaton's initial state: the task forbids where the robot "
+               "starts (the word of every path begins with the label at the start)";
+      ss << "the start's label " << l << " leads only to NBA state";
+      ss << (roots.size() == 1 ? " " : "s ");
+      for (std::size_t i = 0; i < roots.size(); ++i) ss << (i ? ", " : "") << roots[i];
+      ss << ", from which no accepting cycle is reachable through guards this map can satisfy";
+      return ss.str();
+    }
     if (!feasible) {
       ss << "no accepting cycle of the automaton is reachable through guards this map can satisfy";
       std::mt19937_64 probe(0);

@@ -38,10 +38,10 @@ TEST(Decompose, SequencingGivesOneSubgoalPerVisitInOrder) {
   std::vector<automata::Letter> needed;
   for (const Subgoal& g : gs) {
     if (g.phase != Phase::kPrefix) continue;
-    EXPECT_TRUE(g.need.holds(g.label));
+    EXPECT_TRUE(g.guard.holds(g.label));
     EXPECT_NE(g.from, g.to);
     EXPECT_EQ(g.path.front().x, g.start.x);
-    if (g.need.pos) needed.push_back(g.need.pos);
+    if (g.guard.pos) needed.push_back(g.guard.pos);
   }
   ASSERT_EQ(needed.size(), 3u);
   EXPECT_EQ(needed[0], 1u);
