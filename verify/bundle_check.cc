@@ -8,7 +8,9 @@
 #include "compiler/common/sha256.h"
 #include "compiler/ltl/print.h"
 #include "compiler/spec/parse.h"
-#include "compiler/world/labeling.h"
+#include "compiler/automata/bdd_dict.h"
+#include "compiler/automata/guard.h"
+#include "compiler/world/task_labeling.h"
 #include "compiler/world/map_loader.h"
 #include "compiler/world/world.h"
 #include "verify/lasso_semantics.h"
@@ -75,6 +77,278 @@ std::string why(ltl::Formula c, const SitedWord& sw) {
   return "";
 }
 
+/// The index of the proposition named `name` among `aps`, or nullopt.
+std::optional<std::size_t> ap_index(const std::vector<ltl::Formula>& aps, const std::string& name) {
+  for (std::size_t i = 0; i < aps.size(); ++i)
+    if (aps[i].ap_name() == name) return i;
+  return std::nullopt;
+}
+
+/// A guard written as a cube (`a & !b`, `1`) over `aps`, or nullopt when it
+/// does not read as one or names a proposition not in `aps`.
+std::optional<automata::Cube> parse_cube(const std::string& text, const std::vector<ltl::Formula>& aps) {
+  spec::FormulaParse gp = spec::parse_formula(text);
+  if (!gp.formula) return std::nullopt;
+  if (gp.formula.kind() == ltl::Op::kTrue) return automata::Cube{};
+  automata::Cube c;
+  std::vector<ltl::Formula> parts =
+      gp.formula.kind() == ltl::Op::kAnd ? gp.formula.children() : std::vector<ltl::Formula>{gp.formula};
+  for (ltl::Formula l : parts) {
+    bool pos = l.kind() == ltl::Op::kAp;
+    if (!pos && !(l.kind() == ltl::Op::kNot && l[0].kind() == ltl::Op::kAp)) return std::nullopt;
+    std::optional<std::size_t> i = ap_index(aps, (pos ? l : l[0]).ap_name());
+    if (!i) return std::nullopt;
+    (pos ? c.pos : c.neg) |= automata::Letter{1} << *i;
+  }
+  return c;
+}
+
+/// The BDD of a cube over `aps`.
+bdd cube_bdd(const automata::Cube& c, const std::vector<ltl::Formula>& aps) {
+  bdd out = bddtrue;
+  for (std::size_t i = 0; i < aps.size(); ++i) {
+    if ((c.pos >> i) & 1) out &= automata::bdd_of_ap(aps[i]);
+    if ((c.neg >> i) & 1) out &= !automata::bdd_of_ap(aps[i]);
+  }
+  return out;
+}
+
+/// The edge a -> b of `nba`, or null.
+const automata::NbaEdge* nba_edge(const automata::Nba& nba, int a, int b) {
+  if (a < 0 || b < 0 || static_cast<std::size_t>(a) >= nba.num_states()) return nullptr;
+  for (const automata::NbaEdge& e : nba.out[static_cast<std::size_t>(a)])
+    if (static_cast<int>(e.dst) == b) return &e;
+  return nullptr;
+}
+
+/// Targets, bindings and exploration of one subgoal.
+void check_targets(const bundle::Subgoal& g, const std::string& name, ltl::Formula guard,
+                   const world::World& w, BundleVerdict& v) {
+  bool explores = false;
+  for (const bundle::Target& t : g.targets) explores = explores || t.kind == "explore";
+  if (explores != g.relies_on_exploration)
+    v.violations.push_back(name + " has relies_on_exploration " +
+                           (g.relies_on_exploration ? "true" : "false") + " but " +
+                           (explores ? "an" : "no") + " 'explore' target");
+  for (auto [ap, positive] : literals(guard)) {
+    if (!positive) continue;
+    const ltl::Proposition& p = ap.prop();
+    bool region = !p.is_bound_object() && w.map().find_region(p.name);
+    bool exploring = !region && world::planned_by_exploration(w, ap);
+    bool found = false;
+    for (const bundle::Target& t : g.targets) {
+      if (region && t.kind == "region" && t.name == p.name) found = true;
+      if (region || (t.kind != "instance" && t.kind != "explore")) continue;
+      std::string cls = p.is_bound_object() ? p.object_class : p.name;
+      if (t.kind == "explore") {
+        if (t.object_class != cls) continue;
+        found = true;
+        if (!exploring)
+          v.violations.push_back(name + " explores for '" + p.name +
+                                 "', which has a qualifying prior instance on the map");
+        continue;
+      }
+      const world::ObjectInstance* o = w.map().find_object(t.name);
+      if (!o) {
+        v.violations.push_back(name + " targets instance '" + t.name + "', which the map does not have");
+        found = true;
+      } else if (o->object_class == cls) {
+        if (p.is_bound_object() && !w.region_formula_holds(p.binding, o->position))
+          v.violations.push_back("wrong binding: " + name + " targets '" + t.name + "' at " +
+                                 xy(o->position) + " for '" + p.name + "', but it is not in " +
+                                 ltl::binding_to_string(p.binding));
+        found = true;
+      }
+    }
+    if (!found)
+      v.violations.push_back(name + " needs '" + p.name + "' but no target of the right " +
+                             (region ? "region" : "class") + " is given");
+  }
+}
+
+/// The subgoals as a run of the bundle's automaton on the lasso's word
+/// (docs/BUNDLE.md, "Subgoals"): every letter between two fired edges is
+/// read by the self-loop of the state the NBA waits in, every fired edge
+/// is read on its letter, where the bundle says, on a cube of the edge's
+/// guard; the guard of a subgoal is the cube of its first edge read at
+/// `locate`; avoid sets hold on the letters read while waiting; the run
+/// comes back to the state it had after the prefix and visits an accepting
+/// state on the cycle.
+void check_subgoals(const bundle::Bundle& b, const world::World& w, const automata::Nba* nba,
+                    BundleVerdict& v) {
+  const std::size_t before = v.violations.size();
+  for (std::size_t k = 0; k < b.subgoals.size(); ++k) {
+    const bundle::Subgoal& g = b.subgoals[k];
+    std::string name = "subgoal " + std::to_string(k);
+    if (k > 0 && g.from != b.subgoals[k - 1].to)
+      v.violations.push_back(name + " starts in NBA state " + std::to_string(g.from) +
+                             " but the previous one ends in " + std::to_string(b.subgoals[k - 1].to));
+    spec::FormulaParse gp = spec::parse_formula(g.guard);
+    if (!gp.formula) {
+      v.violations.push_back(name + " has an unreadable guard '" + g.guard + "'");
+      continue;
+    }
+    check_targets(g, name, gp.formula, w, v);
+  }
+  if (!nba) return;
+  const std::vector<ltl::Formula>& aps = nba->aps;
+  // Bundles written before `fired` existed: only the chain of edges.
+  bool has_fired = true;
+  for (const bundle::Subgoal& g : b.subgoals) has_fired = has_fired && g.fired.size() == g.edges.size();
+  if (!has_fired) {
+    for (std::size_t k = 0; k < b.subgoals.size(); ++k) {
+      int cur = b.subgoals[k].from;
+      for (auto [a, c] : b.subgoals[k].edges) {
+        if (a != cur || !nba_edge(*nba, a, c))
+          v.violations.push_back("subgoal " + std::to_string(k) + " fires NBA edge " + std::to_string(a) +
+                                 " -> " + std::to_string(c) +
+                                 ", which the automaton does not have from state " + std::to_string(cur));
+        cur = c;
+      }
+    }
+    v.notes.push_back("the subgoals list no fired letters (a bundle from an older vrpc): only their "
+                      "chain of NBA edges was checked, not their guards and avoid sets on the word");
+    if (v.violations.size() == before)
+      v.passed.push_back(std::to_string(b.subgoals.size()) +
+                         " subgoals: targets satisfy their bindings, NBA edges chain");
+    return;
+  }
+
+  // The word over the automaton's propositions, the planner's letters.
+  world::TaskLabeling lab(w, aps);
+  SitedWord sw = lasso_word(b.lasso, lab);
+  const std::size_t nu = sw.word.prefix.size(), n = nu + sw.word.cycle.size();
+  auto letter = [&](std::size_t j) { return sw.word.at(j); };
+  auto where = [&](std::size_t j) { return xy(sw.sites[j].at); };
+  auto set = [&](automata::Letter l) { return automata::letter_set_string(l, aps); };
+  int cur = static_cast<int>(nba->initial);
+  std::size_t pos = 0;  // the next letter to read
+  std::optional<int> after_prefix;
+  bool accepting_on_cycle = false;
+  bool broken = false;
+  auto after = [&](std::size_t j) {
+    if (j + 1 == nu) after_prefix = cur;
+    if (j >= nu && nba->accepting[static_cast<std::size_t>(cur)]) accepting_on_cycle = true;
+  };
+  // Reads letters pos..upto-1 on the self-loop of `cur`; `avoid` must stay false.
+  auto wait = [&](std::size_t upto, const std::string& name, automata::Letter avoid) {
+    for (; pos < upto && !broken; ++pos) {
+      const automata::Letter l = letter(pos);
+      const automata::NbaEdge* loop = nba_edge(*nba, cur, cur);
+      if (!loop || !eval_guard(loop->guard, aps, l)) {
+        v.violations.push_back(name + ": the letter " + set(l) + " read at " + where(pos) +
+                               " leaves NBA state " + std::to_string(cur) +
+                               (loop ? " (its self-loop refuses it)" : " (it has no self-loop)") +
+                               " before the subgoal's next edge");
+        broken = true;
+        return;
+      }
+      if (automata::Letter bad = l & avoid) {
+        std::string which;
+        for (std::size_t i = 0; i < aps.size(); ++i)
+          if ((bad >> i) & 1) which += (which.empty() ? "'" : ", '") + aps[i].ap_name() + "'";
+        v.violations.push_back(name + " passes through " + which + " near " + where(pos) +
+                               ", which NBA state " + std::to_string(cur) + " forbids before the target");
+        avoid = 0;  // once per subgoal
+      }
+      after(pos);
+    }
+  };
+  for (std::size_t k = 0; k < b.subgoals.size() && !broken; ++k) {
+    const bundle::Subgoal& g = b.subgoals[k];
+    const std::string name = "subgoal " + std::to_string(k);
+    automata::Letter avoid = 0;
+    for (const std::string& a : g.avoid) {
+      if (std::optional<std::size_t> i = ap_index(aps, a))
+        avoid |= automata::Letter{1} << *i;
+      else
+        v.violations.push_back(name + " avoids '" + a + "', which is not a proposition of the automaton");
+    }
+    // The first edge read at `locate` (a hold subgoal has none).
+    std::optional<std::size_t> fire;
+    for (std::size_t i = 0; i < g.fired.size() && !fire; ++i)
+      if (world::distance(pt(g.fired[i].at), pt(g.locate)) <= 1e-6) fire = i;
+    if (!g.fired.empty() && !fire) {
+      v.violations.push_back(name + " reads none of its edges' letters at its locate " + xy(pt(g.locate)));
+      broken = true;
+      break;
+    }
+    for (std::size_t i = 0; i < g.fired.size() && !broken; ++i) {
+      const bundle::FiredEdge& f = g.fired[i];
+      const std::string edge = "NBA edge " + std::to_string(f.from) + " -> " + std::to_string(f.to);
+      if (f.letter < 0 || static_cast<std::size_t>(f.letter) < pos || static_cast<std::size_t>(f.letter) >= n) {
+        v.violations.push_back(name + " fires " + edge + " on letter " + std::to_string(f.letter) +
+                               ", which is not after letter " + std::to_string(pos) +
+                               " in the lasso's word of " + std::to_string(n) + " letters");
+        broken = true;
+        break;
+      }
+      const std::size_t j = static_cast<std::size_t>(f.letter);
+      wait(j, name, i == *fire ? avoid : 0);  // avoid: while waiting for the firing at locate
+      if (broken) break;
+      const automata::Letter l = letter(j);
+      if (world::distance(sw.sites[j].at, pt(f.at)) > 1e-6)
+        v.violations.push_back(name + " says letter " + std::to_string(j) + " is read at " + xy(pt(f.at)) +
+                               ", but the lasso's word reads it at " + where(j));
+      const automata::NbaEdge* e = nba_edge(*nba, f.from, f.to);
+      if (f.from != cur || !e) {
+        v.violations.push_back(name + " fires " + edge + ", which the automaton does not have from state " +
+                               std::to_string(cur));
+        broken = true;
+        break;
+      }
+      if (!eval_guard(e->guard, aps, l)) {
+        v.violations.push_back(name + ": the guard of " + edge + " does not hold on the letter " + set(l) +
+                               " the lasso's word reads at " + where(j));
+        broken = true;
+        break;
+      }
+      std::optional<automata::Cube> c = parse_cube(f.guard, aps);
+      if (!c)
+        v.violations.push_back(name + " lists '" + f.guard + "' for " + edge +
+                               ", which is not a cube over the automaton's propositions");
+      else if ((cube_bdd(*c, aps) & !e->guard) != bddfalse)
+        v.violations.push_back(name + " lists '" + f.guard + "' for " + edge +
+                               ", which is not a cube of that edge's guard");
+      else if (!c->holds(l))
+        v.violations.push_back(name + " lists '" + f.guard + "' for " + edge + ", which the letter " +
+                               set(l) + " read at " + where(j) + " does not satisfy");
+      if (i == *fire) {
+        std::optional<automata::Cube> gc = parse_cube(g.guard, aps);
+        if (!gc || !gc->holds(l))
+          v.violations.push_back(name + " fires at " + xy(pt(g.locate)) + " where the lasso's word reads " +
+                                 set(l) + ", which does not satisfy '" + g.guard + "'");
+        else if (c && (gc->pos != c->pos || gc->neg != c->neg))
+          v.violations.push_back(name + "'s guard '" + g.guard + "' is not the cube '" + f.guard +
+                                 "' of its first edge read at locate");
+        if ((j < nu) != (g.phase == "prefix"))
+          v.violations.push_back(name + " is in the " + g.phase + " but fires on a letter of the " +
+                                 (j < nu ? "prefix" : "cycle"));
+      }
+      cur = f.to;
+      pos = j + 1;
+      after(j);
+    }
+    if (!broken && g.to != cur) {
+      v.violations.push_back(name + " ends in NBA state " + std::to_string(g.to) + " but its edges end in " +
+                             std::to_string(cur));
+      broken = true;
+    }
+    if (!broken && g.fired.empty()) wait(n, name, avoid);  // hold: the rest of the word
+  }
+  if (!broken) wait(n, "after the last subgoal", 0);
+  if (!broken && after_prefix && *after_prefix != cur)
+    v.violations.push_back("the subgoals end the cycle in NBA state " + std::to_string(cur) +
+                           " but began it in " + std::to_string(*after_prefix) + ": the suffix would not repeat");
+  if (!broken && !accepting_on_cycle)
+    v.violations.push_back("the subgoals' run visits no accepting NBA state on the cycle");
+  if (v.violations.size() == before)
+    v.passed.push_back(std::to_string(b.subgoals.size()) +
+                       " subgoals: targets satisfy their bindings; read letter by letter on the "
+                       "lasso's word, their edges, guards and avoid sets form an accepting run of "
+                       "the bundle's automaton");
+}
+
 }  // namespace
 
 BundleCheck verify_bundle_file(const std::string& bundle_path, const std::string& spec_path,
@@ -133,9 +407,9 @@ BundleCheck verify_bundle_file(const std::string& bundle_path, const std::string
     return r;
   }
   world::World w(std::move(*mload.map));
-  std::unique_ptr<world::Labeling> lab;
+  std::unique_ptr<world::TaskLabeling> lab;
   try {
-    lab = std::make_unique<world::Labeling>(w, ltl::atomic_propositions(task));
+    lab = std::make_unique<world::TaskLabeling>(w, ltl::atomic_propositions(task));
   } catch (const std::exception& e) {
     r.diags.error(spec_src, mparse.mission->task_span, e.what());
     return r;
@@ -178,9 +452,27 @@ BundleCheck verify_bundle_file(const std::string& bundle_path, const std::string
   // The word and the task, by LTL semantics on the formula itself.
   SitedWord sw = lasso_word(l, *lab);
   bool sat = holds(task, sw.word);
+  // Propositions planned by exploration: the word takes them to hold
+  // wherever their binding holds (world::TaskLabeling), as the planner did.
+  std::string explored;
+  for (std::size_t i = 0; i < lab->props().size(); ++i)
+    if (lab->exploring(i)) explored += (explored.empty() ? "" : ", ") + ltl::to_string(lab->props()[i]);
+  if (!explored.empty()) {
+    std::string relying;
+    for (const bundle::Subgoal& g : b.subgoals)
+      if (g.relies_on_exploration) relying += (relying.empty() ? "" : ", ") + std::to_string(g.index);
+    v.notes.push_back("planned by exploration: " + explored +
+                      " (no qualifying prior instance on the map; taken to hold wherever the "
+                      "binding holds, everywhere when unbound); " +
+                      (relying.empty() ? std::string("no subgoal relies on it")
+                                       : "subgoals relying on it: " + relying) +
+                      "; the runtime must find the object");
+  }
   if (sat) {
     v.passed.push_back("the task holds on the lasso's word (" + std::to_string(sw.word.prefix.size()) +
-                       " prefix letters, " + std::to_string(sw.word.cycle.size()) + " cycle letters)");
+                       " prefix letters, " + std::to_string(sw.word.cycle.size()) + " cycle letters" +
+                       (explored.empty() ? std::string() : ", under exploration for " + explored) +
+                       ")");
   } else {
     std::vector<ltl::Formula> cs =
         task.kind() == ltl::Op::kAnd ? task.children() : std::vector<ltl::Formula>{task};
@@ -207,112 +499,8 @@ BundleCheck verify_bundle_file(const std::string& bundle_path, const std::string
       v.passed.push_back("the bundle's automaton agrees on the word");
   }
 
-  // Subgoals: bindings, chaining, avoid sets.
-  std::size_t before = v.violations.size();
-  for (std::size_t k = 0; k < b.subgoals.size(); ++k) {
-    const bundle::Subgoal& g = b.subgoals[k];
-    std::string name = "subgoal " + std::to_string(k);
-    if (k > 0 && g.from != b.subgoals[k - 1].to)
-      v.violations.push_back(name + " starts in NBA state " + std::to_string(g.from) +
-                             " but the previous one ends in " + std::to_string(b.subgoals[k - 1].to));
-    if (hp.nba) {
-      int cur = g.from;
-      for (auto [a, c] : g.edges) {
-        bool exists = a == cur && a >= 0 && static_cast<std::size_t>(a) < hp.nba->num_states() &&
-                      std::any_of(hp.nba->out[static_cast<std::size_t>(a)].begin(),
-                                  hp.nba->out[static_cast<std::size_t>(a)].end(),
-                                  [&](const automata::NbaEdge& e) { return static_cast<int>(e.dst) == c; });
-        if (!exists)
-          v.violations.push_back(name + " fires NBA edge " + std::to_string(a) + " -> " +
-                                 std::to_string(c) + ", which the automaton does not have from state " +
-                                 std::to_string(cur));
-        cur = c;
-      }
-    }
-    spec::FormulaParse gp = spec::parse_formula(g.guard);
-    if (!gp.formula) {
-      v.violations.push_back(name + " has an unreadable guard '" + g.guard + "'");
-      continue;
-    }
-    for (auto [ap, positive] : literals(gp.formula)) {
-      if (!positive) continue;
-      const ltl::Proposition& p = ap.prop();
-      bool region = !p.is_bound_object() && w.map().find_region(p.name);
-      bool found = false;
-      for (const bundle::Target& t : g.targets) {
-        if (region && t.kind == "region" && t.name == p.name) found = true;
-        if (region || (t.kind != "instance" && t.kind != "explore")) continue;
-        std::string cls = p.is_bound_object() ? p.object_class : p.name;
-        if (t.kind == "explore") {
-          found = found || t.object_class == cls;
-          continue;
-        }
-        const world::ObjectInstance* o = w.map().find_object(t.name);
-        if (!o) {
-          v.violations.push_back(name + " targets instance '" + t.name + "', which the map does not have");
-          found = true;
-        } else if (o->object_class == cls) {
-          if (p.is_bound_object() && !w.region_formula_holds(p.binding, o->position))
-            v.violations.push_back("wrong binding: " + name + " targets '" + t.name + "' at " +
-                                   xy(o->position) + " for '" + p.name + "', but it is not in " +
-                                   ltl::binding_to_string(p.binding));
-          found = true;
-        }
-      }
-      if (!found)
-        v.violations.push_back(name + " needs '" + p.name + "' but no target of the right " +
-                               (region ? "region" : "class") + " is given");
-    }
-    // The label where the subgoal fires satisfies the literals its edges need
-    // (at `locate` itself, or just past it: a firing label starts there).
-    {
-      std::vector<std::pair<ltl::Formula, bool>> lits = literals(gp.formula);
-      std::vector<ltl::Formula> aps;
-      for (auto& [ap, pos] : lits) aps.push_back(ap);
-      if (!aps.empty()) {
-        world::Labeling glab(w, aps);
-        world::Point at = pt(g.locate);
-        world::Point from = g.path.size() >= 2 ? pt(g.path[g.path.size() - 2]) : at;
-        double len = world::distance(from, at);
-        world::Point past = len > 0 ? world::lerp(from, at, 1 + 1e-4 / len) : at;
-        auto satisfied = [&](world::Point p) {
-          world::Label l = glab.label_at(p);
-          for (std::size_t j = 0; j < lits.size(); ++j)
-            if ((((l >> j) & 1) != 0) != lits[j].second) return false;
-          return true;
-        };
-        if (!satisfied(at) && !satisfied(past))
-          v.violations.push_back(name + " fires at " + xy(at) + " where the map's label does not satisfy '" +
-                                 g.guard + "'");
-      }
-    }
-    // Avoid set along the subgoal's path.
-    std::vector<ltl::Formula> avoid;
-    for (const std::string& a : g.avoid) {
-      spec::FormulaParse ap = spec::parse_formula(a);
-      if (ap.formula && ap.formula.kind() == ltl::Op::kAp) avoid.push_back(ap.formula);
-    }
-    if (!avoid.empty()) {
-      world::Labeling alab(w, avoid);
-      for (std::size_t i = 0; i + 1 < g.path.size(); ++i) {
-        world::Point a = pt(g.path[i]), c = pt(g.path[i + 1]);
-        for (const world::LabelChange& ch : alab.label_changes(a, c))
-          if (ch.label) {
-            std::string which;
-            for (std::size_t j = 0; j < avoid.size(); ++j)
-              if ((ch.label >> j) & 1) which += (which.empty() ? "'" : ", '") + avoid[j].ap_name() + "'";
-            v.violations.push_back(name + " passes through " + which + " near " +
-                                   xy(world::lerp(a, c, ch.t)) + ", which NBA state " +
-                                   std::to_string(g.from) + " forbids before the target");
-            i = g.path.size();
-            break;
-          }
-      }
-    }
-  }
-  if (v.violations.size() == before)
-    v.passed.push_back(std::to_string(b.subgoals.size()) +
-                       " subgoals: targets satisfy their bindings, NBA edges chain, avoid sets hold");
+  // Subgoals: bindings, chaining, and the run they describe on the word.
+  check_subgoals(b, w, hp.nba ? &*hp.nba : nullptr, v);
   r.verdict = v;
   return r;
 }

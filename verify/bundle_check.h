@@ -18,6 +18,7 @@ namespace vrpc::verify {
 struct BundleVerdict {
   std::vector<std::string> passed;      ///< checks that passed, one line each
   std::vector<std::string> violations;  ///< counterexamples a person can act on
+  std::vector<std::string> notes;       ///< what the checks assumed (exploration, an older bundle)
   bool ok() const { return violations.empty(); }
 };
 

@@ -4,7 +4,7 @@ namespace vrpc::verify {
 
 namespace {
 
-void append(const world::Labeling& lab, world::Point a, world::Point b, bool suffix,
+void append(const world::TaskLabeling& lab, world::Point a, world::Point b, bool suffix,
             std::size_t seg, std::vector<automata::Letter>& out, std::vector<LetterSite>& sites) {
   const world::Label la = lab.label_at(a), lb = lab.label_at(b);
   if (!(a == b)) {
@@ -24,7 +24,7 @@ world::Point pt(const bundle::Step& s) { return {s.at.x, s.at.y}; }
 
 }  // namespace
 
-SitedWord lasso_word(const bundle::Lasso& lasso, const world::Labeling& lab) {
+SitedWord lasso_word(const bundle::Lasso& lasso, const world::TaskLabeling& lab) {
   SitedWord w;
   w.word.aps = lab.props();
   if (lasso.prefix.empty() || lasso.suffix.empty()) return w;

@@ -8,7 +8,7 @@
 
 #include "compiler/automata/word.h"
 #include "compiler/bundle/bundle.h"
-#include "compiler/world/labeling.h"
+#include "compiler/world/task_labeling.h"
 
 namespace vrpc::verify {
 
@@ -29,7 +29,8 @@ struct SitedWord {
 /// Recomputes the word: L(x0), then per segment the labels of its pieces
 /// (the first skipped when equal to the label at its start, the last when
 /// equal to the label at its end) and the label at its end; the suffix closes
-/// back to suffix[0].
-SitedWord lasso_word(const bundle::Lasso& lasso, const world::Labeling& lab);
+/// back to suffix[0]. Labels are the task labeling's (exploration
+/// included), the planner's own definition of L.
+SitedWord lasso_word(const bundle::Lasso& lasso, const world::TaskLabeling& lab);
 
 }  // namespace vrpc::verify

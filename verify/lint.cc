@@ -11,7 +11,9 @@
 #include "compiler/automata/satisfiability.h"
 #include "compiler/ltl/print.h"
 #include "compiler/front/load.h"
-#include "compiler/world/labeling.h"
+#include "compiler/automata/map_language.h"
+#include "compiler/world/map_letters.h"
+#include "compiler/world/task_labeling.h"
 
 namespace vrpc::verify {
 
@@ -49,61 +51,54 @@ Diagnostics lint_mission(const std::string& spec_path, const LintOptions& opts) 
   const world::World& w = *lm->world;
 
   std::vector<ltl::Formula> props = ltl::atomic_propositions(m.task);
-  for (ltl::Formula p : props) {
-    const ltl::Proposition& pr = p.prop();
-    const bool object = pr.is_bound_object() || !w.map().find_region(pr.name);
-    const std::string cls = pr.is_bound_object() ? pr.object_class : pr.name;
-    if (object && !pr.is_bound_object() && w.instances(cls).empty())
-      d.warning(lm->spec, task_span, "search-everywhere",
-                "'" + cls + "' has no known instance and no binding: the runtime must search the whole map");
-  }
-
-  // One scan of free space: which labels occur, which bindings hold somewhere.
-  world::Labeling lab(w, props);
-  std::set<world::Label> seen;
-  std::vector<bool> binding_free(props.size(), false);
-  const world::Box2 b = w.map().bounds;
-  for (double y = b.min.y + opts.grid / 2; y < b.max.y; y += opts.grid)
-    for (double x = b.min.x + opts.grid / 2; x < b.max.x; x += opts.grid) {
-      world::Point p{x, y};
-      if (!w.is_free(p)) continue;
-      seen.insert(lab.label_at(p));
-      for (std::size_t i = 0; i < props.size(); ++i)
-        if (props[i].prop().is_bound_object() && w.region_formula_holds(props[i].prop().binding, p))
-          binding_free[i] = true;
-    }
-  for (std::size_t i = 0; i < props.size(); ++i) {
+  const std::size_t np = props.size();
+  // The task's propositions, then the regions of bindings the task does not
+  // name itself (to see where each binding holds).
+  std::vector<ltl::Formula> scan = props;
+  for (ltl::Formula p : props)
+    if (p.prop().is_bound_object())
+      for (ltl::Formula r : ltl::atomic_propositions(p.prop().binding))
+        if (std::find(scan.begin(), scan.end(), r) == scan.end()) scan.push_back(r);
+  if (scan.size() > world::Labeling::kMaxProps) return d;
+  world::TaskLabeling lab(w, scan);
+  // The letters the robot can read on this map, from its start (one scan).
+  const world::MapLetters ml = world::map_letters(lab, opts.grid);
+  const world::Label mask = np >= 64 ? ~world::Label{0} : (world::Label{1} << np) - 1;
+  std::vector<world::Label> letters;
+  for (world::Label l : ml.letters) letters.push_back(l & mask);
+  std::sort(letters.begin(), letters.end());
+  letters.erase(std::unique(letters.begin(), letters.end()), letters.end());
+  const world::Label start = ml.start & mask;
+  std::vector<bool> holds_somewhere(np, false);
+  for (std::size_t i = 0; i < np; ++i)
+    for (world::Label l : ml.letters) holds_somewhere[i] = holds_somewhere[i] || ((l >> i) & 1);
+  // Propositions planned by exploration: the runtime will search for them.
+  for (std::size_t i = 0; i < np; ++i) {
+    if (!lab.exploring(i) || !holds_somewhere[i]) continue;  // else the error below says it
     const ltl::Proposition& pr = props[i].prop();
-    if (pr.is_bound_object() && !binding_free[i])
+    if (!pr.is_bound_object())
+      d.warning(lm->spec, task_span, "search-everywhere",
+                "'" + pr.name + "' has no known instance and no binding: the runtime must search the whole map");
+    else
+      d.warning(lm->spec, task_span, "no-qualifying-instance",
+                "no prior instance of '" + pr.object_class + "' satisfies the binding of '" + pr.name +
+                    "': it is planned by exploration (taken to hold wherever " +
+                    ltl::binding_to_string(pr.binding) +
+                    " holds) and the runtime will search for it there");
+  }
+  for (std::size_t i = 0; i < np; ++i) {
+    const ltl::Proposition& pr = props[i].prop();
+    bool binding_somewhere = false;
+    for (world::Label l : ml.letters)
+      if (pr.is_bound_object()) binding_somewhere = binding_somewhere || world::binding_holds(pr.binding, scan, l);
+    if (pr.is_bound_object() && !binding_somewhere)
       d.error(lm->spec, task_span,
-              "the binding of '" + pr.name + "' holds on no free position of the map: no " +
+              "the binding of '" + pr.name + "' holds on no free position of the map reachable from the start: no " +
                   pr.object_class + " there could ever be reached");
-    else if (!pr.is_bound_object() && w.map().find_region(pr.name)) {
-      bool any = false;
-      for (world::Label l : seen) any = any || ((l >> i) & 1);
-      if (!any) d.error(lm->spec, task_span, "region '" + pr.name + "' has no free position for the robot");
-    }
+    else if (!pr.is_bound_object() && w.map().find_region(pr.name) && !holds_somewhere[i])
+      d.error(lm->spec, task_span,
+              "region '" + pr.name + "' has no free position for the robot reachable from the start");
   }
-  // Letters the map can produce (at the scan's resolution): an automaton
-  // restricted to them that becomes empty cannot be satisfied on this map.
-  bdd possible = bddfalse;
-  for (world::Label l : seen) {
-    bdd cube = bddtrue;
-    for (std::size_t i = 0; i < props.size(); ++i)
-      cube &= ((l >> i) & 1) ? automata::bdd_of_ap(props[i]) : !automata::bdd_of_ap(props[i]);
-    possible |= cube;
-  }
-  auto restricted_empty = [&](const automata::Nba& nba) {
-    automata::Nba r = nba;
-    r.aps = props;  // the restriction mentions every proposition of the task
-    for (auto& es : r.out) {
-      for (auto& e : es) e.guard &= possible;
-      es.erase(std::remove_if(es.begin(), es.end(),
-                              [](const automata::NbaEdge& e) { return e.guard == bddfalse; }),
-               es.end());
-    }
-    return automata::is_empty(r);
-  };
   // The propositions some guard needs at once that never hold together.
   auto never_together = [&](const automata::Nba& nba) {
     std::set<std::string> out;
@@ -111,7 +106,7 @@ Diagnostics lint_mission(const std::string& spec_path, const LintOptions& opts) 
       for (const automata::NbaEdge& e : es)
         for (const automata::Cube& c : automata::cube_guard(e.guard, props).cubes) {
           bool ok = false;
-          for (world::Label l : seen) ok = ok || ((l & c.pos) == c.pos && (l & c.neg) == 0);
+          for (world::Label l : letters) ok = ok || ((l & c.pos) == c.pos && (l & c.neg) == 0);
           if (ok || __builtin_popcountll(c.pos) < 2) continue;
           std::string names;
           for (std::size_t i = 0; i < props.size(); ++i)
@@ -122,10 +117,19 @@ Diagnostics lint_mission(const std::string& spec_path, const LintOptions& opts) 
     for (const std::string& n : out) s += (s.empty() ? "" : "; or ") + n;
     return s;
   };
+  // An automaton restricted to the map's letters, read from the start's
+  // letter, that accepts nothing cannot be satisfied on this map.
   bool conjunct_blocked = false;
+  std::vector<std::size_t> refuse_start;
   for (std::size_t i = 0; i < cs.size(); ++i) {
     automata::Nba nba = automata::translate(cs[i]);
-    if (automata::is_empty(nba) || !restricted_empty(nba)) continue;
+    if (automata::is_empty(nba)) continue;
+    automata::MapSatisfiability ms = automata::satisfiable_over(nba, props, letters, start);
+    if (ms.verdict == automata::MapVerdict::kSatisfiable) continue;
+    if (ms.verdict != automata::MapVerdict::kNoWord) {
+      refuse_start.push_back(i);
+      continue;
+    }
     conjunct_blocked = true;
     std::string why = never_together(nba);
     d.error(lm->spec, m.conjuncts[i].span,
@@ -133,12 +137,23 @@ Diagnostics lint_mission(const std::string& spec_path, const LintOptions& opts) 
                 (why.empty() ? std::string(": the labels it needs never occur")
                              : ": it needs " + why + " at once, which never hold together here"));
   }
-  if (!conjunct_blocked && sat.example && restricted_empty(sat.nba)) {
-    std::string why = never_together(sat.nba);
-    d.error(lm->spec, task_span,
-            "the task cannot be satisfied on this map" +
-                (why.empty() ? std::string(": the labels it needs never occur together")
-                             : ": every way to satisfy it needs " + why + " at once"));
+  if (!conjunct_blocked && sat.example) {
+    automata::MapSatisfiability ms = automata::satisfiable_over(sat.nba, props, letters, start);
+    if (ms.verdict == automata::MapVerdict::kNoWord) {
+      std::string why = never_together(sat.nba);
+      d.error(lm->spec, task_span,
+              "the task cannot be satisfied on this map" +
+                  (why.empty() ? std::string(": the labels it needs never occur together")
+                               : ": every way to satisfy it needs " + why + " at once"));
+    } else if (ms.verdict != automata::MapVerdict::kSatisfiable) {
+      d.error(lm->spec, task_span,
+              "the task cannot hold from the robot's start: " + automata::why_not(ms, props, start));
+      for (std::size_t i : refuse_start) {
+        Diagnostic& n = d.error(lm->spec, m.conjuncts[i].span,
+                                "conjunct " + std::to_string(i + 1) + " alone cannot hold from the start");
+        n.severity = Severity::kNote;
+      }
+    }
   }
   return d;
 }

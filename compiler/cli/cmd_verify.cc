@@ -104,11 +104,13 @@ int run_verify(const VerifyOptions& o, const GlobalOptions& g) {
   if (v.ok()) {
     std::cout << "vrpc: " << o.bundle << ": verified\n";
     for (const std::string& p : v.passed) std::cout << "  ok: " << p << '\n';
+    for (const std::string& n : v.notes) std::cout << "  note: " << n << '\n';
     return kOk;
   }
   std::cout << "vrpc: " << o.bundle << ": " << v.violations.size() << " violation"
             << (v.violations.size() == 1 ? "" : "s") << '\n';
   for (const std::string& p : v.passed) std::cout << "  ok: " << p << '\n';
+  for (const std::string& n : v.notes) std::cout << "  note: " << n << '\n';
   for (const std::string& x : v.violations) std::cout << "  FAIL: " << x << '\n';
   return kNegative;
 }

@@ -11,7 +11,7 @@
 
 #include "compiler/automata/hoa.h"
 #include "compiler/spec/parse.h"
-#include "compiler/world/labeling.h"
+#include "compiler/world/task_labeling.h"
 #include "compiler/world/map_loader.h"
 #include "compiler/world/world.h"
 #include "verify/bundle_check.h"
@@ -56,7 +56,7 @@ TEST_P(CompileOnMaps, LassosAreCollisionFreeAndSatisfyTheTask) {
     world::World w(std::move(*mp.map));
     automata::HoaParse hp = automata::parse_hoa(std::make_shared<const SourceFile>("nba", b.nba_hoa));
     ASSERT_TRUE(hp.nba) << render_to_string(hp.diags);
-    world::Labeling lab(w, hp.nba->aps);
+    world::TaskLabeling lab(w, hp.nba->aps);
 
     auto pt = [](const bundle::Step& s) { return world::Point{s.at.x, s.at.y}; };
     ASSERT_FALSE(b.lasso.prefix.empty());

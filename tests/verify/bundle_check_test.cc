@@ -112,7 +112,8 @@ TEST(VerifyBundle, BrokenChainAndMalformedBundle) {
   moved["subgoals"][0]["locate"] = moved["subgoals"][0]["start"];
   moved["subgoals"][0]["path"] = json::array({moved["subgoals"][0]["start"]});
   std::string u = all(check(moved, "locate.json"));
-  EXPECT_NE(u.find("subgoal 0 fires at (1.000, 1.500) where the map's label does not satisfy"),
+  EXPECT_NE(u.find("subgoal 0 fires at (1.000, 1.500) where the lasso's word reads {}, which does "
+                   "not satisfy"),
             std::string::npos)
       << u;
   std::ofstream(tmp("bad.json")) << "{\"format\": \"vrpc-bundle\", \"version\": 3}";
