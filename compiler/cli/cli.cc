@@ -64,6 +64,8 @@ std::optional<TaskInput> load_task(const TaskSource& src, const GlobalOptions& g
   in.source = lm->spec;
   in.task = lm->mission.task;
   in.conjuncts = lm->mission.conjuncts;
+  in.map_path = lm->map_path;
+  in.world = std::move(lm->world);
   return in;
 }
 

@@ -14,6 +14,7 @@
 #include "compiler/common/source.h"
 #include "compiler/ltl/formula.h"
 #include "compiler/spec/parse.h"
+#include "compiler/world/world.h"
 
 namespace vrpc::cli {
 
@@ -49,6 +50,8 @@ struct TaskInput {
   ltl::Formula task;                        ///< the formula
   std::vector<spec::Conjunct> conjuncts;    ///< top-level conjuncts as written
   std::shared_ptr<const SourceFile> source; ///< for diagnostics
+  std::string map_path;                     ///< the map its names were resolved against ("" if none)
+  std::shared_ptr<const world::World> world; ///< that map (null without one)
 };
 
 /// Where a task comes from: a mission file or a formula (check, nba).

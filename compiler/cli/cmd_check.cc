@@ -3,9 +3,11 @@
 #include <iostream>
 #include <sstream>
 
+#include "compiler/automata/map_language.h"
 #include "compiler/automata/satisfiability.h"
 #include "compiler/cli/cli.h"
 #include "compiler/ltl/print.h"
+#include "compiler/world/map_letters.h"
 
 namespace vrpc::cli {
 
@@ -39,10 +41,30 @@ int run_check(const CheckOptions& o, const GlobalOptions& g) {
   for (const spec::Conjunct& c : in->conjuncts) cs.push_back(c.formula);
   automata::SatReport r = automata::analyze_satisfiability(cs);
 
+  // With a map: the automaton restricted to the letters the map produces,
+  // read from the start's letter (the same computation as lint's).
+  std::optional<automata::MapSatisfiability> on_map;
+  std::optional<world::MapLetters> letters;
+  std::vector<ltl::Formula> props = ltl::atomic_propositions(r.task);
+  std::string explored;
+  if (r.example && in->world && props.size() <= world::Labeling::kMaxProps) {
+    world::TaskLabeling lab(*in->world, props);
+    letters = world::map_letters(lab);
+    on_map = automata::satisfiable_over(r.nba, props, letters->letters, letters->start);
+    for (std::size_t i = 0; i < props.size(); ++i)
+      if (lab.exploring(i)) explored += (explored.empty() ? "" : ", ") + ltl::to_string(props[i], syn);
+  }
+  const bool map_ok = !on_map || on_map->verdict == automata::MapVerdict::kSatisfiable;
+
   std::ostream& out = std::cout;
   std::size_t acc = 0;
   for (bool a : r.nba.accepting) acc += a;
-  out << "vrpc: " << in->display << ": " << (r.example ? "satisfiable" : "unsatisfiable") << '\n';
+  out << "vrpc: " << in->display << ": "
+      << (!r.example ? "unsatisfiable"
+          : !on_map  ? "satisfiable"
+          : map_ok   ? "satisfiable on " + in->map_path
+                     : "satisfiable, but not on " + in->map_path)
+      << '\n';
   out << "  task: " << ltl::to_string(r.task, syn) << '\n';
   out << "  propositions (" << r.nba.aps.size() << "): " << props_of(r.nba, syn) << '\n';
   auto count = [](std::size_t n, const char* what) {
@@ -74,7 +96,22 @@ int run_check(const CheckOptions& o, const GlobalOptions& g) {
     print_diagnostics(ds, g);
     return kNegative;
   }
-  out << "  example word: " << automata::to_string(r.example->word) << '\n';
+  if (on_map) {
+    out << "  map: " << count(letters->letters.size(), "letter") << " the robot can read from its start ("
+        << letters->grid << " m scan); the start's label is "
+        << automata::letter_set_string(letters->start, props) << '\n';
+    if (!explored.empty())
+      out << "  planned by exploration: " << explored
+          << " (no qualifying prior instance: taken to hold wherever the binding holds)\n";
+  }
+  if (on_map && !map_ok) {
+    // No example word: every word the automaton accepts needs a letter the
+    // map cannot produce, or does not begin with the start's label.
+    out << "  on this map: " << automata::why_not(*on_map, props, letters->start) << '\n';
+  } else {
+    out << "  example word" << (on_map ? " on the map" : "") << ": "
+        << automata::to_string(on_map ? on_map->example->word : r.example->word) << '\n';
+  }
   if (r.valid)
     ds.warning(in->source, Span{0, static_cast<std::uint32_t>(in->source->text().size())},
                "valid-task", "the task is valid: every behaviour satisfies it");
@@ -88,7 +125,7 @@ int run_check(const CheckOptions& o, const GlobalOptions& g) {
   }
   std::cout.flush();
   print_diagnostics(ds, g);
-  return kOk;
+  return map_ok ? kOk : kNegative;
 }
 
 }  // namespace
@@ -100,8 +137,12 @@ Action register_check(CLI::App& app, const GlobalOptions& g) {
       ->check(CLI::IsMember({"spot", "unicode", "latex"}))
       ->capture_default_str();
   app.footer(
-      "Exit: 0 satisfiable, 1 unsatisfiable (with the smallest conflicting set of conjuncts),\n"
-      "2 an error. Warnings: valid-task, implied-conjunct (switch off with -W no-NAME).");
+      "A mission that names a map is also decided on that map: the automaton restricted to the\n"
+      "letters the robot can read there from its start (a 0.1 m scan of the reachable free\n"
+      "space, the start's label first); the example word is then made of those letters.\n"
+      "Exit: 0 satisfiable (on the map, when there is one), 1 unsatisfiable (with the smallest\n"
+      "conflicting set of conjuncts) or not satisfiable on the map (with the reason), 2 an\n"
+      "error. Warnings: valid-task, implied-conjunct (switch off with -W no-NAME).");
   return [o, &g] { return run_check(*o, g); };
 }
 
