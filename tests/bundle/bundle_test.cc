@@ -26,6 +26,7 @@ Bundle sample() {
   g.to = 0;
   g.edges = {{1, 0}};
   g.guard = "a";
+  g.fired = {{1, 0, "a", 2, {1, 2}}};
   g.targets = {{"region", "a", "", {1, 2}}};
   g.avoid = {"c"};
   g.start = {0, 0};
@@ -51,6 +52,26 @@ TEST(Bundle, RoundTripsThroughJson) {
   EXPECT_EQ(to_json(*r.bundle), j);
   EXPECT_EQ(r.bundle->subgoals[0].targets[0].name, "a");
   EXPECT_EQ(r.bundle->propositions[1].binding, "B | C");
+  ASSERT_EQ(r.bundle->subgoals[0].fired.size(), 1u);
+  EXPECT_EQ(r.bundle->subgoals[0].fired[0].letter, 2);
+  EXPECT_EQ(r.bundle->subgoals[0].fired[0].guard, "a");
+}
+
+TEST(Bundle, ReadsBundlesWrittenBeforeFiredEdgesWereRecorded) {
+  // `subgoals[].fired` is optional: older bundles (same version) lack it.
+  std::string j = to_json(sample());
+  std::size_t a = j.find("\"fired\"");
+  std::size_t b = j.find("\"targets\"");
+  ASSERT_NE(a, std::string::npos);
+  j.erase(a, b - a);
+  BundleRead r = read(j);
+  ASSERT_TRUE(r.bundle) << render_to_string(r.diags);
+  EXPECT_TRUE(r.bundle->subgoals[0].fired.empty());
+  EXPECT_EQ(r.bundle->subgoals[0].edges.size(), 1u);
+  // A present but malformed list is an error naming the field.
+  std::string bad = to_json(sample());
+  bad.replace(bad.find("\"letter\": 2"), 11, "\"letter\": \"x\"");
+  EXPECT_NE(render_to_string(read(bad).diags).find("subgoals[0].fired[0].letter"), std::string::npos);
 }
 
 TEST(Bundle, RejectsOtherFormatsVersionsAndBadFields) {

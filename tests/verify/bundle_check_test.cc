@@ -122,5 +122,60 @@ TEST(VerifyBundle, BrokenChainAndMalformedBundle) {
   EXPECT_NE(render_to_string(c.diags).find("this vrpc reads version 1"), std::string::npos);
 }
 
+/// Compiles a task given inline on the hospital map.
+json compiled_task(const std::string& name, const std::string& task, int seed) {
+  std::string path = tmp(name + ".mission");
+  std::ofstream(path) << "mission m\nmap \"" << src("maps/hospital.yaml") << "\"\ntask " << task << "\n";
+  pipeline::CompileOptions o;
+  o.spec_path = path;
+  o.params.seed = seed;
+  o.termination = {5000, 60};
+  pipeline::CompileResult r = pipeline::compile(o);
+  EXPECT_EQ(r.outcome, pipeline::Outcome::kBundle) << r.explanation;
+  return json::parse(bundle::to_json(*r.bundle));
+}
+
+TEST(VerifyBundle, SubgoalsAreReadLetterByLetterOnTheWord) {
+  // Subgoal 0 goes from the corridor D into room B; subgoal 1 leaves B for A.
+  json b = compiled_task("run", "G F A & G F B & G (B -> X !C)", 1);
+  ASSERT_TRUE(check(b, "run_ok.json").ok()) << all(check(b, "run_ok.json"));
+  ASSERT_GE(b["subgoals"].size(), 2u);
+  ASSERT_EQ(b["subgoals"][0]["guard"], "B");
+  // The start's letter {D} is read while subgoal 0 of `D U B` waits in the
+  // initial state (and so are the corridor's): D may not be avoided.
+  json avoid = compiled_task("run_until", "D U B", 1);
+  ASSERT_TRUE(check(avoid, "run_until.json").ok()) << all(check(avoid, "run_until.json"));
+  avoid["subgoals"][0]["avoid"] = json::array({"D"});
+  std::string v = all(check(avoid, "run_avoid.json"));
+  EXPECT_NE(v.find("subgoal 0 passes through 'D' near (1.000, 1.500), which NBA state 0 forbids"),
+            std::string::npos)
+      << v;
+  // A cube that is not the edge's.
+  json cube = b;
+  cube["subgoals"][0]["fired"][0]["guard"] = "!B";
+  v = all(check(cube, "run_cube.json"));
+  EXPECT_NE(v.find("subgoal 0 lists '!B' for NBA edge"), std::string::npos) << v;
+  EXPECT_NE(v.find("which is not a cube of that edge's guard"), std::string::npos) << v;
+  // A guard that does not hold where the subgoal fires.
+  json guard = b;
+  guard["subgoals"][0]["guard"] = "A";
+  v = all(check(guard, "run_guard.json"));
+  EXPECT_NE(v.find("subgoal 0 fires at"), std::string::npos) << v;
+  EXPECT_NE(v.find("which does not satisfy 'A'"), std::string::npos) << v;
+  // A letter index one too early: that letter is read elsewhere and does not fire.
+  json early = b;
+  early["subgoals"][0]["fired"][0]["letter"] = early["subgoals"][0]["fired"][0]["letter"].get<int>() - 1;
+  v = all(check(early, "run_early.json"));
+  EXPECT_NE(v.find("subgoal 0 says letter"), std::string::npos) << v;
+  // Bundles from before `fired`: the chain is still checked, and a note says
+  // what was not.
+  json old = b;
+  for (json& g : old["subgoals"]) g.erase("fired");
+  BundleVerdict ov = check(old, "run_old.json");
+  EXPECT_TRUE(ov.ok()) << all(ov);
+  ASSERT_EQ(ov.notes.size(), 1u);
+  EXPECT_NE(ov.notes[0].find("a bundle from an older vrpc"), std::string::npos) << ov.notes[0];
+}
+
 }  // namespace
 }  // namespace vrpc::verify
