@@ -52,6 +52,11 @@ if(VRPC_FUZZ)
   add_subdirectory(tests/fuzz)  # libFuzzer harnesses (clang); see tests/fuzz/README.md
 endif()
 
+# Support code of the tests and the benchmarks (the random mission generator).
+if(VRPC_BUILD_TESTS OR VRPC_BUILD_BENCH)
+  add_subdirectory(tests/support)
+endif()
+
 if(VRPC_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

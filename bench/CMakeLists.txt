@@ -29,3 +29,10 @@ target_compile_definitions(bench_locomotion PRIVATE VRPC_SOURCE_DIR="${PROJECT_S
 # AP, mAP@IoU and latency per frame (see bench/bench_detector.cc).
 add_executable(bench_detector bench_detector.cc)
 target_link_libraries(bench_detector PRIVATE vrpc_perception)
+
+# bench_missions: random missions on the shipped maps, every compile answer
+# cross-examined by verify, lint, the map-restricted automaton and the
+# reference planner (see bench/mission_bench.cc).
+add_executable(bench_missions mission_bench.cc)
+target_link_libraries(bench_missions PRIVATE vrpc_mission_gen)
+target_compile_definitions(bench_missions PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
