@@ -6,12 +6,14 @@
 
 #include "compiler/automata/emptiness.h"
 #include "compiler/automata/hoa.h"
+#include "compiler/automata/map_language.h"
 #include "compiler/automata/translate.h"
 #include "compiler/common/sha256.h"
 #include "compiler/ltl/print.h"
 #include "compiler/planner/decompose.h"
 #include "compiler/planner/nba_view.h"
 #include "compiler/planner/world_workspace.h"
+#include "compiler/world/map_letters.h"
 
 namespace vrpc::pipeline {
 
@@ -92,6 +94,20 @@ CompileResult compile(const CompileOptions& opts, const Progress& progress) {
   if (status != planner::PlanStatus::kExact) {
     r.outcome = Outcome::kNoPlan;
     r.explanation = tl.explain();
+    if (status == planner::PlanStatus::kTimeout) {
+      // Not an answer: say whether the map's letters already rule the task
+      // out (what lint and check decide with).
+      std::vector<ltl::Formula> props = ltl::atomic_propositions(mission.task);
+      if (props.size() <= world::Labeling::kMaxProps) {
+        world::MapLetters ml = world::map_letters(world::TaskLabeling(world, props));
+        automata::MapSatisfiability ms = automata::satisfiable_over(nba, props, ml.letters, ml.start);
+        if (ms.verdict != automata::MapVerdict::kSatisfiable)
+          r.explanation += "\n  the map rules the task out (" + std::to_string(ml.grid).substr(0, 3) +
+                           " m scan of the letters it produces): " +
+                           automata::why_not(ms, props, ml.start) + "; 'vrpc lint " + opts.spec_path +
+                           "' says which propositions";
+      }
+    }
     return r;
   }
 
