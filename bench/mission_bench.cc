@@ -9,7 +9,11 @@
 // --reference-on-timeout), errors, disagreements (each listed), seconds.
 // Exit 1 when any tool disagreed.
 //
+// --list-solved-timeouts lists the timeouts the reference planner solves
+// (missions TL-RRT* missed within the budget).
+//
 //   build/bin/bench_missions [--missions N] [--iterations K] [--seed S] [--reference-on-timeout]
+//                            [--list-solved-timeouts]
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -27,12 +31,14 @@ int main(int argc, char** argv) {
   int missions = 200;
   std::uint64_t seed = 1;
   testing::MissionCheckOptions opts;
+  bool list_solved = false;
   for (int i = 1; i < argc; ++i) {
     auto next = [&] { return i + 1 < argc ? argv[++i] : "0"; };
     if (!std::strcmp(argv[i], "--missions")) missions = std::atoi(next());
     else if (!std::strcmp(argv[i], "--iterations")) opts.iterations = std::strtoull(next(), nullptr, 10);
     else if (!std::strcmp(argv[i], "--seed")) seed = std::strtoull(next(), nullptr, 10);
     else if (!std::strcmp(argv[i], "--reference-on-timeout")) opts.reference_on_timeout = true;
+    else if (!std::strcmp(argv[i], "--list-solved-timeouts")) list_solved = opts.reference_on_timeout = true;
   }
   const std::string root = VRPC_SOURCE_DIR;
   const std::filesystem::path work = std::filesystem::temp_directory_path() / "vrpc_bench_missions";
@@ -64,7 +70,10 @@ int main(int argc, char** argv) {
       testing::MissionCheck r = testing::check_mission(spec, w, opts);
       ++count[r.answer];
       seconds += r.seconds;
-      if (r.answer == testing::MissionAnswer::kTimeout && r.reference_found) ++solved_timeouts;
+      if (r.answer == testing::MissionAnswer::kTimeout && r.reference_found) {
+        ++solved_timeouts;
+        if (list_solved) listed += "  " + std::string(maps[k]) + " timeout the reference solves: " + m.task + "\n";
+      }
       if (!r.disagreements.empty()) {
         ++bad;
         listed += "  " + std::string(maps[k]) + " mission " + std::to_string(i) + ": " + m.task + "\n";

@@ -63,13 +63,42 @@ struct TlRrtStar::Impl {
     if (std::find(view.recurrent_accepting().begin(), view.recurrent_accepting().end(), q) ==
         view.recurrent_accepting().end())
       return;
-    // Keep candidates apart: one per NBA state and step-size neighbourhood.
     Point x = prefix->vertex(prefix->node(ni).vertex).x;
+    // A cycle back to (x, q) ends by reading L(x) on an edge into q from a
+    // state the cycle passes through (one reachable from q); a candidate
+    // where no such edge holds can never close, and would only take a
+    // suffix tree from one that can (`F D & G F C` on the lab: state q is
+    // entered on D, but only a C letter returns to it).
+    if (!can_close_at(q, ws.label(x))) return;
+    // Keep candidates apart: one per NBA state and step-size neighbourhood.
     for (int g : goals)
       if (prefix->node(g).q == q &&
           distance(prefix->vertex(prefix->node(g).vertex).x, x) < params.step_size)
         return;
     goals.push_back(ni);
+  }
+
+  /// Whether some edge into q from a state reachable from q holds on `l`.
+  bool can_close_at(StateId q, Letter l) {
+    if (reach_from.empty()) {
+      reach_from.assign(view.num_states(), std::vector<bool>(view.num_states(), false));
+      for (StateId s = 0; s < view.num_states(); ++s) {
+        std::vector<StateId> stack{s};
+        reach_from[s][s] = true;
+        while (!stack.empty()) {
+          StateId a = stack.back();
+          stack.pop_back();
+          for (const NbaView::Edge& e : view.out(a))
+            if (!reach_from[s][e.dst]) reach_from[s][e.dst] = true, stack.push_back(e.dst);
+        }
+      }
+    }
+    for (StateId p = 0; p < view.num_states(); ++p) {
+      if (!reach_from[q][p]) continue;
+      for (const NbaView::Edge& e : view.out(p))
+        if (e.dst == q && e.guard.holds(l)) return true;
+    }
+    return false;
   }
 
   Suffix& suffix_for(int goal) {
@@ -274,6 +303,7 @@ struct TlRrtStar::Impl {
   std::unique_ptr<ProductTree> prefix;
   std::vector<int> goals;
   std::vector<Suffix> suffixes;
+  std::vector<std::vector<bool>> reach_from;  // reach_from[a][b]: b reachable from a (lazily)
   Lasso best;
   PlannerStats stats;
 };

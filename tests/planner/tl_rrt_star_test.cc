@@ -143,3 +143,28 @@ TEST(PlannerParams, DeclaredOnceWithRanges) {
 
 }  // namespace
 }  // namespace vrpc::planner
+
+namespace vrpc::planner {
+namespace {
+
+TEST(TlRrtStar, AcceptingCandidatesThatCanNeverCloseDoNotTakeTheSuffixTrees) {
+  // `F a & G F c` translates to an automaton whose accepting state is
+  // entered on `a` but returned to only on `c`: a cycle back to a candidate
+  // in a can never close. Before such candidates were skipped they were the
+  // cheapest, took every suffix tree, and the planner timed out.
+  // A large region a next to the start (room for many candidates), c far.
+  Formula a = Formula::ap("a"), c = Formula::ap("c");
+  RectWorkspace ws{Box{{0, 0}, {10, 10}}, {{a, Rect{0, 2, 5, 10}}, {c, Rect{8, 1, 9, 2}}}, {}, 0.2};
+  Formula f = Formula::And(Formula::F(a), Formula::G(Formula::F(c)));
+  automata::Nba nba = automata::translate(f);
+  for (int seed = 1; seed <= 3; ++seed) {
+    PlannerParams p;
+    p.seed = seed;
+    TlRrtStar t(nba, ws, Point{0.5, 0.5}, p);
+    ASSERT_EQ(t.solve(Termination{8000}), PlanStatus::kExact) << "seed " << seed << ": " << t.explain();
+    expect_valid_lasso(t.best(), ws, f);
+  }
+}
+
+}  // namespace
+}  // namespace vrpc::planner
