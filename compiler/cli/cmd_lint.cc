@@ -44,10 +44,13 @@ Action register_lint(CLI::App& app, const GlobalOptions& g) {
   app.add_flag("--werror", o->werror, "Exit 1 on warnings too");
   app.footer(
       "Reports: unknown names (error), objects with no instance and no binding (warning\n"
-      "search-everywhere), bindings or regions with no free position (error), conflicting\n"
-      "conjuncts (error, the smallest set), implied conjuncts (warning implied-conjunct),\n"
-      "propositions an automaton edge needs together that never hold together on the map\n"
-      "(warning never-together; free space scanned on a 0.1 m grid).\n"
+      "search-everywhere), bound objects no prior instance satisfies (warning\n"
+      "no-qualifying-instance: planned by exploration), bindings or regions with no free\n"
+      "position reachable from the start (error), conflicting conjuncts (error, the smallest\n"
+      "set), implied conjuncts (warning implied-conjunct), conjuncts or a task that cannot hold\n"
+      "on the letters the map produces, propositions needed together that never hold together\n"
+      "there included (error), a task that cannot hold from the start's label (error). The map's\n"
+      "letters: the free space reachable from the start, scanned on a 0.1 m grid.\n"
       "Exit: 0 no error, 1 the lint found errors (or warnings with --werror), 2 the file\n"
       "cannot be read.");
   return [o, &g] { return run_lint(*o, g); };

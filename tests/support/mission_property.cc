@@ -71,12 +71,13 @@ MissionCheck check_mission(const std::string& spec_path, const world::World& w,
   }
   const ltl::Formula task = mp.mission->task;
   automata::Nba nba = automata::translate(task);
-  if (out.answer == MissionAnswer::kInfeasible) {
+  {
     std::vector<ltl::Formula> props = ltl::atomic_propositions(task);
     world::TaskLabeling lab(w, props);
     world::MapLetters ml = world::map_letters(lab);
     automata::MapSatisfiability ms = automata::satisfiable_over(nba, props, ml.letters, ml.start);
-    if (ms.verdict == automata::MapVerdict::kSatisfiable)
+    out.map_rules_out = ms.verdict != automata::MapVerdict::kSatisfiable;
+    if (out.answer == MissionAnswer::kInfeasible && !out.map_rules_out)
       out.disagreements.push_back(
           "compile says infeasible (" + r.explanation +
           ") but the automaton restricted to the map's letters accepts " +

@@ -46,6 +46,10 @@ struct MissionCheck {
   std::vector<std::string> disagreements;        ///< every way the tools disagreed (empty: one answer)
   bool reference_run = false;                    ///< the reference planner was consulted
   bool reference_found = false;                  ///< and found a lasso on its roadmap
+  /// No plan, and the automaton restricted to the map's letters from the
+  /// start accepts nothing (for timeouts: the map rules the task out, though
+  /// the planner has no proof).
+  bool map_rules_out = false;
   double seconds = 0;                            ///< wall time of the whole check
 };
 
