@@ -264,6 +264,13 @@ void check_subgoals(const bundle::Bundle& b, const world::World& w, const automa
       else
         v.violations.push_back(name + " avoids '" + a + "', which is not a proposition of the automaton");
     }
+    if (g.from != cur) {
+      v.violations.push_back(name + " starts in NBA state " + std::to_string(g.from) +
+                             " but the run on the lasso's word is in state " + std::to_string(cur) +
+                             " there");
+      broken = true;
+      break;
+    }
     // The first edge read at `locate` (a hold subgoal has none).
     std::optional<std::size_t> fire;
     for (std::size_t i = 0; i < g.fired.size() && !fire; ++i)
