@@ -52,7 +52,8 @@ if(VRPC_FUZZ)
   add_subdirectory(tests/fuzz)  # libFuzzer harnesses (clang); see tests/fuzz/README.md
 endif()
 
-# Generated maps and worlds for tests and benchmarks (tests/support).
+# Support code of the tests and the benchmarks (generated maps and worlds,
+# the random mission generator): tests/support.
 if(VRPC_BUILD_TESTS OR VRPC_BUILD_BENCH)
   add_subdirectory(tests/support)
 endif()

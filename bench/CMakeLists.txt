@@ -35,3 +35,17 @@ target_link_libraries(bench_detector PRIVATE vrpc_perception)
 add_executable(bench_search_coverage bench_search_coverage.cc)
 target_link_libraries(bench_search_coverage PRIVATE vrpc_executive vrpc_backends vrpc_world)
 target_compile_definitions(bench_search_coverage PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bench_missions: random missions on the shipped maps, every compile answer
+# cross-examined by verify, lint, the map-restricted automaton and the
+# reference planner (see bench/mission_bench.cc).
+add_executable(bench_missions mission_bench.cc)
+target_link_libraries(bench_missions PRIVATE vrpc_mission_gen)
+target_compile_definitions(bench_missions PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bench_product: the executive's product of the NBA with the navigation grid: field updates,
+# routes, a step's navigation, the accepting-cycle check, the shield, the set-up of a run
+# (see bench/bench_product.cc).
+add_executable(bench_product bench_product.cc)
+target_link_libraries(bench_product PRIVATE vrpc_executive vrpc_pipeline)
+target_compile_definitions(bench_product PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
