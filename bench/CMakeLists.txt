@@ -49,3 +49,10 @@ target_compile_definitions(bench_missions PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOU
 add_executable(bench_product bench_product.cc)
 target_link_libraries(bench_product PRIVATE vrpc_executive vrpc_pipeline)
 target_compile_definitions(bench_product PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# bench_runtime_missions: random missions on the shipped and generated maps, compiled, verified
+# and run in randomized worlds, every run judged against the oracle (see
+# bench/runtime_missions_bench.cc).
+add_executable(bench_runtime_missions runtime_missions_bench.cc)
+target_link_libraries(bench_runtime_missions PRIVATE vrpc_runtime_trial)
+target_compile_definitions(bench_runtime_missions PRIVATE VRPC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

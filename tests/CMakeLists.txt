@@ -25,7 +25,7 @@ vrpc_test_dir(model vrpc_model)
 vrpc_test_dir(perception vrpc_perception)
 vrpc_test_dir(control vrpc_control)
 vrpc_test_dir(backends vrpc_backends)
-vrpc_test_dir(executive vrpc_executive vrpc_verify vrpc_pipeline)
+vrpc_test_dir(executive vrpc_executive vrpc_verify vrpc_pipeline vrpc_runtime_trial)
 vrpc_test_dir(report vrpc_report vrpc_pipeline)
 vrpc_test_dir(support vrpc_gen vrpc_mission_gen vrpc_pipeline vrpc_verify)
 

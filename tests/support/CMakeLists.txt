@@ -17,3 +17,9 @@ target_link_libraries(gen_world PRIVATE vrpc_gen)
 add_library(vrpc_mission_gen STATIC mission_gen.cc mission_property.cc)
 target_link_libraries(vrpc_mission_gen PUBLIC vrpc_pipeline vrpc_verify vrpc_planner vrpc_spec
                                               vrpc_world vrpc_ltl)
+
+# vrpc_runtime_trial: random missions compiled, verified and run in randomized
+# worlds, every run judged against the oracle (runtime_trial.h).
+add_library(vrpc_runtime_trial STATIC runtime_trial.cc)
+target_link_libraries(vrpc_runtime_trial PUBLIC vrpc_mission_gen vrpc_gen vrpc_executive vrpc_pipeline
+                                                vrpc_verify)
