@@ -205,6 +205,30 @@ objects:
     if (e["type"] == "transition" && e["label"] == "{water^{K}}")
       fired_east = e["at"][0].get<double>() > 7.3;
   EXPECT_TRUE(fired_east);
+  for (const json& e : r.events)
+    if (e["type"] == "explore") {
+      EXPECT_GE(e["viewpoint"].get<int>(), 1);
+      EXPECT_GE(e["seen"].get<double>(), 0.0);
+    }
+
+  // With no water anywhere: K is searched to 95 % of its observable floor,
+  // then searched again thoroughly, and only then is the task infeasible.
+  sc.instances.clear();
+  OneRun none = run_once(b, sc);
+  ASSERT_EQ(none.outcome.kind, OutcomeKind::kInfeasible) << none.outcome.reason;
+  std::vector<json> searched;
+  int research = 0;
+  for (const json& e : none.events) {
+    if (e["type"] == "searched") searched.push_back(e);
+    research += e["type"] == "research";
+  }
+  ASSERT_EQ(searched.size(), 2u);
+  EXPECT_EQ(research, 1);
+  EXPECT_EQ(searched[0]["region"], "K");
+  EXPECT_GE(searched[0]["coverage"].get<double>(), 0.95);
+  EXPECT_GE(searched[1]["coverage"].get<double>(), searched[0]["coverage"].get<double>());
+  EXPECT_GT(searched[0]["observable_m2"].get<double>(), 20);
+  EXPECT_GE(searched[0]["viewpoints"].get<int>(), 2);  // one look-around does not see behind the table
 }
 
 }  // namespace
