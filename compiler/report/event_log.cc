@@ -192,12 +192,32 @@ std::string read_event(const json& e, const std::string& type, double t, RunLog&
               cost("new_cost") + (order.empty() ? "" : "; next " + order);
   } else if (type == "blocked") {
     summary = "blocked going to " +
-              (e.contains("target") ? target_text(target(e["target"])) : std::string("?"));
+              (e.contains("target") ? target_text(target(e["target"])) : std::string("?")) +
+              (e.contains("cause") ? ": " + text_or(e, "cause") : std::string());
+  } else if (type == "shield") {
+    summary = "shield: stopped a motion that could have read " + text_or(e, "letter") +
+              (e.contains("where") ? " at " + where(point(e, "where", true)) : std::string());
+  } else if (type == "switch") {
+    return "switch to another run of the NBA: state " + std::to_string(integer(e, "from")) +
+           " -> " + std::to_string(integer(e, "to")) + "; " + text_or(e, "reason");
+  } else if (type == "research") {
+    std::string regions;
+    if (auto r = e.find("regions"); r != e.end() && r->is_array())
+      for (const json& x : *r)
+        if (x.is_string()) regions += (regions.empty() ? "" : ", ") + x.get<std::string>();
+    return "search again, thoroughly: " + regions;
   } else if (type == "explore") {
+    std::string vp = e.contains("viewpoint") && e["viewpoint"].is_number()
+                         ? " (viewpoint " + std::to_string(e["viewpoint"].get<int>()) + ", " +
+                               fmt(100 * number_or(e, "seen", 0)) + " % seen)"
+                         : std::string();
     return "explore region " + text_or(e, "region") +
-           (e.contains("at") ? " from " + where(point(e, "at", true)) : "");
+           (e.contains("at") ? " from " + where(point(e, "at", true)) : "") + vp;
   } else if (type == "searched") {
-    return "searched region " + text_or(e, "region");
+    return "searched region " + text_or(e, "region") +
+           (e.contains("coverage") && e["coverage"].is_number()
+                ? ": " + fmt(100 * e["coverage"].get<double>()) + " % of its observable floor seen"
+                : std::string());
   } else if (type == "step_done") {
     return "step done: subgoal " + std::to_string(static_cast<int>(number_or(e, "subgoal", -1))) +
            ", NBA state " + std::to_string(static_cast<int>(number_or(e, "q", -1)));

@@ -105,6 +105,13 @@ std::vector<double> segment_polygon_crossings(Point a, Point b, const Polygon& p
 /// of centre c and radius r (0, 1 or 2 values; a tangent point counts once).
 std::vector<double> segment_circle_crossings(Point a, Point b, Point c, double r);
 
+/// Sorts segment parameters in place and merges the ones closer than
+/// `tolerance` metres apart on a segment of length `length` (keeping the
+/// first of each run): crossings of two regions that share an edge, computed
+/// separately, differ in their last bits, and the sliver between them is no
+/// place the robot can be (boundaries have measure zero).
+void merge_parameters(std::vector<double>& ts, double length, double tolerance = 1e-9);
+
 /// Distance from p to segment ab.
 double point_segment_distance(Point p, Point a, Point b);
 

@@ -89,8 +89,7 @@ std::vector<LabelChange> Labeling::label_changes(Point a, Point b) const {
       }
     }
   }
-  std::sort(ts.begin(), ts.end());
-  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  merge_parameters(ts, distance(a, b));
   std::vector<LabelChange> out;
   double prev = 0;
   ts.push_back(1);

@@ -196,4 +196,13 @@ Polygon thick_segment(Point a, Point b, double half_width) {
   return {a2 - half_width * n, b2 - half_width * n, b2 + half_width * n, a2 + half_width * n};
 }
 
+void merge_parameters(std::vector<double>& ts, double length, double tolerance) {
+  std::sort(ts.begin(), ts.end());
+  const double eps = length > 0 ? tolerance / length : 0;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < ts.size(); ++i)
+    if (n == 0 || ts[i] - ts[n - 1] > eps) ts[n++] = ts[i];
+  ts.resize(n);
+}
+
 }  // namespace vrpc::world

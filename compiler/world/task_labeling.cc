@@ -77,8 +77,7 @@ std::vector<LabelChange> TaskLabeling::label_changes(Point a, Point b) const {
   std::vector<double> ts;
   for (const auto& c : ch) ts.push_back(c.t);
   for (const auto& c : ar) ts.push_back(c.t);
-  std::sort(ts.begin(), ts.end());
-  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  merge_parameters(ts, distance(a, b));
   std::vector<LabelChange> out;
   std::size_t i = 0, j = 0;
   for (double t : ts) {

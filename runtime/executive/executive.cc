@@ -6,8 +6,6 @@
 #include <limits>
 #include <map>
 #include <queue>
-#include <cstdio>
-#include <cstdlib>
 #include <sstream>
 
 #include "runtime/control/gait_selector.h"
@@ -45,6 +43,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kLookahead = 0.4;  ///< metres along the path for pure pursuit
+constexpr double kPersonRadius = 0.2;  ///< metres: a person's body around the position perception gives (the cylinder rule's)
 
 double round3(double v) {
   return std::round(v * 1000.0) / 1000.0;
@@ -73,6 +72,9 @@ struct Executive::Impl {
         perception(config(), priors(mission, config())) {
     ex.knowledge_.person_classes = config().person_classes;
     envelope = ex.backend_.envelope();
+    margin_mask.assign(static_cast<std::size_t>(grid.width() * grid.height()), 0);
+    for (int c = 0; c < grid.width() * grid.height(); ++c)
+      margin_mask[static_cast<std::size_t>(c)] = grid.free_exact(c) && !grid.free(c);
   }
 
   /// Perception's parameters for the executive: a person seen away from the
@@ -147,6 +149,8 @@ struct Executive::Impl {
   std::map<std::string, int> refusals;
   static constexpr int kMaxRefusals = 3;
   int blocked_events = 0;  // `blocked` events since the last transition
+  /// Instances people stand in the way of: other targets first, until then.
+  std::map<std::string, double> deferred;
 
   // Navigation.
   std::vector<Point> path;      // waypoints, the robot's position first
@@ -160,6 +164,13 @@ struct Executive::Impl {
   double no_path_since = -1;
   std::vector<DiscObstacle> obstacles;  // discs the robot's centre keeps out of (update_obstacles)
   std::vector<DiscObstacle> tight_obstacles;  // the same, people with a small margin
+  std::vector<DiscObstacle> fixed_obstacles;  // fixed objects seen only (no people: routes and infeasibility)
+  std::vector<DiscObstacle> still_obstacles;  // fixed objects and people standing still (navigation, level 2)
+  std::vector<std::uint8_t> margin_mask;      // cells where the footprint fits, but not its margin
+  std::vector<std::uint8_t> fixed_mask;       // cells inside fixed_obstacles (fixed_blocked())
+  std::vector<std::uint8_t> fixed_exact_mask;  // the same, margin cells open (fixed_blocked(true))
+  std::size_t fixed_mask_for = ~std::size_t{0};
+  std::size_t fixed_mask_stamp = 0;           // bumped by update_obstacles()
   double blocked_since = -1;            // the backend has reported kBlocked since then
   double recover_until = -1;            // backing off until then
   int contacts_here = 0;                // contacts in a row near the same place
@@ -394,8 +405,10 @@ struct Executive::Impl {
   /// exploring for anything.
   std::optional<ProductPath> best_route(std::vector<State> states) {
     Product::Start st = start_here(std::move(states));
-    for (SearchMode m : {SearchMode::kNone, SearchMode::kUnknown, SearchMode::kAny})
-      if (std::optional<ProductPath> r = product.route_to_acceptance(st, m)) return r;
+    for (bool narrow : {false, true})
+      for (SearchMode m : {SearchMode::kNone, SearchMode::kUnknown, SearchMode::kAny})
+        if (std::optional<ProductPath> r = product.route_to_acceptance(st, m, fixed_blocked(narrow)))
+          return r;
     return std::nullopt;
   }
 
@@ -491,7 +504,7 @@ struct Executive::Impl {
         auto [a, b] = s.edges[k];
         if (st.states.front() != a) return kInf;
         auto [g, accept] = goal_of(s, k);
-        std::optional<ProductPath> r = product.reach(st, g, accept);
+        std::optional<ProductPath> r = product.reach(st, g, accept, fixed_blocked());
         if (!r) return kInf;
         cost += r->cost;
         const ProductNode& end = r->nodes.back();
@@ -660,6 +673,34 @@ struct Executive::Impl {
     return e;
   }
 
+  /// Whether a search for `prop` at `cell` is in some region not deferred.
+  bool searchable(int prop, int cell) const {
+    if (deferred.empty()) return true;
+    for (const world::Region* r : field.search_regions(prop, grid.centre(cell))) {
+      auto it = deferred.find("region " + r->name);
+      if (it == deferred.end() || it->second < now()) return true;
+    }
+    return false;
+  }
+
+  /// Whether the letter at `cell` is not only the doing of deferred
+  /// instances (people stand in their way for now).
+  bool usable(int cell) const {
+    if (deferred.empty()) return true;
+    const Point c = grid.centre(cell);
+    const Letter may = field.label_of_cell(cell).may;
+    for (Letter b = may; b; b &= b - 1) {
+      const int i = __builtin_ctzll(b);
+      if (mission.props()[static_cast<std::size_t>(i)].is_region) continue;
+      for (const KnownInstance* k : field.providers(i, c)) {
+        auto it = deferred.find(k->id);
+        if (it == deferred.end() || it->second < now()) return true;
+      }
+      return false;
+    }
+    return true;
+  }
+
   /// Gate (and exploration) rebinding: the next place where the step's
   /// letter can be read, N(x) in the product: the nearest known instance
   /// (or place) where the whole guard holds and the way there keeps the
@@ -672,9 +713,16 @@ struct Executive::Impl {
     StepTarget old = s.target;
     Product::Start st = start_here({q});
     std::optional<ProductPath> r;
-    for (SearchMode m : {SearchMode::kNone, SearchMode::kUnknown, SearchMode::kAny}) {
-      r = product.reach(st, Product::ReachGoal{e->first, e->second, m, -1},
-                        [&](int, int find) { return m == SearchMode::kNone ? find < 0 : true; });
+    for (bool narrow : {false, true}) {
+      for (SearchMode m : {SearchMode::kNone, SearchMode::kUnknown, SearchMode::kAny}) {
+        r = product.reach(st, Product::ReachGoal{e->first, e->second, m, -1},
+                          [&](int cell, int find) {
+                            if (find >= 0) return m != SearchMode::kNone && searchable(find, cell);
+                            return usable(cell);
+                          },
+                          fixed_blocked(narrow));
+        if (r) break;
+      }
       if (r) break;
     }
     if (!r) {
@@ -730,8 +778,9 @@ struct Executive::Impl {
       t.prop = prop;
       t.id = k->id;
       t.point = t.fire = k->position;
-      std::optional<ProductPath> r = product.reach(
-          start_here({q}), Product::ReachGoal{e->first, e->second, SearchMode::kNone, -1}, accept_for(t));
+      std::optional<ProductPath> r =
+          product.reach(start_here({q}), Product::ReachGoal{e->first, e->second, SearchMode::kNone, -1},
+                        accept_for(t), fixed_blocked());
       if (!r) continue;  // the whole guard cannot hold near it, or no way there keeps the state
       StepTarget old = s.target;
       t.fire = grid.centre(r->nodes.back().cell);
@@ -804,13 +853,15 @@ struct Executive::Impl {
 
   /// Geodesic distances (metres) from the robot over the cells it may be in
   /// while in state `from` (infinity elsewhere).
-  std::vector<double> allowed_distances(State from) const {
+  std::vector<double> allowed_distances(State from) {
     const int n = grid.width() * grid.height();
     std::vector<double> d(static_cast<std::size_t>(n), kInf);
     std::optional<int> s0 = grid.nearest_free(pos(), 0.6);
     if (!s0) return d;
     const int here = field.class_of(*s0);
+    const std::vector<std::uint8_t>& fixed = *fixed_blocked();
     auto allowed = [&](int c) {
+      if (fixed[static_cast<std::size_t>(c)]) return false;  // a fixed object seen there
       const int k = field.class_of(c);
       return k == here || product.travel(k, from);
     };
@@ -978,26 +1029,40 @@ struct Executive::Impl {
   }
 
   // ------------------------------------------------------------ motion
-  /// Obstacles for the local planner: the objects seen in the last seconds
-  /// (people where they are now), the map's fixed objects not found missing,
-  /// and where fixed objects were seen lately (even when found missing at
-  /// their believed place: perception saw their surface there). `tight`:
-  /// the same with people kept only the footprint and 5 cm away (narrow
+  /// Obstacles for the local planner in three levels, around each object's
+  /// body (as perception saw it: KnownInstance::body; a person's kPersonRadius,
+  /// another object's 0.2 m until seen). `obstacles`: the objects seen in the
+  /// last seconds (people where they are now), the map's fixed objects not
+  /// found missing, and where fixed objects were seen lately (even when found
+  /// missing at their believed place: perception saw their surface there),
+  /// 0.25 m or more from the footprint. `tight_obstacles`: 5 cm (narrow
   /// corridors, when the comfortable margin closes every way).
+  /// `still_obstacles`: what does not move out of the way now — fixed objects
+  /// perception has seen and people standing still — 2 cm; walking people are
+  /// left out (waiting for them is a way; a can in a doorway, or a person who
+  /// stays there, is not). `fixed_obstacles`: the fixed objects alone, what
+  /// routes, targets and the verdict `infeasible` count with (people move).
   void update_obstacles() {
     obstacles.clear();
     tight_obstacles.clear();
+    fixed_obstacles.clear();
+    still_obstacles.clear();
+    fixed_mask_stamp += 1000003;
     const double fp = mission.world().footprint_radius();
     for (const KnownInstance& k : ex.knowledge_.instances()) {
       const bool person = is_person(k.object_class);
+      const bool seen = !std::isinf(k.last_seen);
+      const double body = person ? kPersonRadius : seen ? k.body : 0.2;
       // A person is kept where last seen: a few seconds if walking, longer if
       // resting (the camera loses people beside the robot while it turns).
       double keep = !person ? 30.0 : k.moving ? 1.5 : 10.0;
       bool recent = k.last_seen >= now() - keep;
       bool fixed_prior = k.prior && !person;
       if (!k.missing && (recent || fixed_prior)) {
-        obstacles.push_back({k.position, fp + 0.25});
-        tight_obstacles.push_back({k.position, fp + (person ? 0.05 : 0.25)});
+        obstacles.push_back({k.position, fp + std::max(0.25, body + 0.1)});
+        tight_obstacles.push_back({k.position, fp + body + 0.05});
+        if (!person && seen) still_obstacles.push_back({k.position, fp + body + 0.02});
+        if (!person && seen) fixed_obstacles.push_back({k.position, fp + body + 0.02});
       }
       // Where it was seen, when that differs (a fixed object off its map
       // position): a point of its visible surface, so the footprint and a
@@ -1005,20 +1070,40 @@ struct Executive::Impl {
       if (!std::isnan(k.seen_at.x) && (world::distance(k.seen_at, k.position) > 0.05 || k.missing) &&
           (!k.missing || (!person && recent))) {
         obstacles.push_back({k.seen_at, fp + 0.1});
-        tight_obstacles.push_back({k.seen_at, fp + 0.1});
+        tight_obstacles.push_back({k.seen_at, fp + 0.05});
+        if (!person) {
+          fixed_obstacles.push_back({k.seen_at, fp + 0.02});
+          still_obstacles.push_back({k.seen_at, fp + 0.02});
+        }
       }
     }
   }
 
-  /// The obstacles of planning level `level` (0: comfortable, 1: tight, 2: none).
-  const std::vector<DiscObstacle>& obstacles_at(int level) const {
-    static const std::vector<DiscObstacle> none;
-    return level == 0 ? obstacles : level == 1 ? tight_obstacles : none;
+  /// The cells routes and targets keep out of: where the fixed objects
+  /// perception has seen are (not people: they move), and the grid's margin
+  /// along walls unless `narrow` (recomputed when the obstacles change).
+  const std::vector<std::uint8_t>* fixed_blocked(bool narrow = false) {
+    if (fixed_mask_for != fixed_obstacles.size() + fixed_mask_stamp) {
+      fixed_exact_mask = obstacle_mask(fixed_obstacles, /*with_margin=*/false);
+      fixed_mask = fixed_exact_mask;
+      for (std::size_t c = 0; c < fixed_mask.size(); ++c) fixed_mask[c] |= margin_mask[c];
+      fixed_mask_for = fixed_obstacles.size() + fixed_mask_stamp;
+    }
+    return narrow ? &fixed_exact_mask : &fixed_mask;
   }
 
-  /// One byte per grid cell: inside an obstacle disc.
-  std::vector<std::uint8_t> obstacle_mask(const std::vector<DiscObstacle>& obs) const {
-    std::vector<std::uint8_t> m(static_cast<std::size_t>(grid.width() * grid.height()), 0);
+  /// The obstacles of planning level `level` (0: comfortable, 1: tight, 2: what does not move;
+  /// plan_path's level 3 is level 2 without the grid's margin along walls).
+  const std::vector<DiscObstacle>& obstacles_at(int level) const {
+    return level == 0 ? obstacles : level == 1 ? tight_obstacles : still_obstacles;
+  }
+
+  /// One byte per grid cell: inside an obstacle disc, or (`with_margin`)
+  /// within the grid's margin along walls.
+  std::vector<std::uint8_t> obstacle_mask(const std::vector<DiscObstacle>& obs,
+                                          bool with_margin = true) const {
+    std::vector<std::uint8_t> m =
+        with_margin ? margin_mask : std::vector<std::uint8_t>(margin_mask.size(), 0);
     for (const DiscObstacle& d : obs) {
       int c0 = grid.cell_of({d.centre.x - d.radius, d.centre.y - d.radius});
       int c1 = grid.cell_of({d.centre.x + d.radius, d.centre.y + d.radius});
@@ -1064,8 +1149,8 @@ struct Executive::Impl {
   /// state `from` until, at most in its final piece, the goal letter of
   /// `from`→`to` (when `final`).
   bool segment_ok(Point a, Point b, Letter before, State from, State to, bool final,
-                  const std::vector<DiscObstacle>& obs) const {
-    if (!grid.line_free(a, b, obs)) return false;
+                  const std::vector<DiscObstacle>& obs, bool narrow = false) const {
+    if (!grid.line_free(a, b, obs, narrow)) return false;
     std::vector<LabelField::Piece> ps = field.pieces(a, b);
     for (std::size_t i = 0; i < ps.size(); ++i) {
       const PlaceLabel& l = ps[i].label;
@@ -1107,7 +1192,7 @@ struct Executive::Impl {
         const int i = ci + (k == 0) - (k == 1), j = cj + (k == 2) - (k == 3);
         if (i < 0 || j < 0 || i >= w || j >= h) continue;
         const int nb = j * w + i;
-        if (!grid.free(nb) || blocked[static_cast<std::size_t>(nb)] || parent.count(nb)) continue;
+        if (!grid.free_exact(nb) || blocked[static_cast<std::size_t>(nb)] || parent.count(nb)) continue;
         if (field.label_of_cell(nb).may != l) continue;
         parent[nb] = c;
         open.push_back({nb, depth + 1});
@@ -1121,14 +1206,15 @@ struct Executive::Impl {
   /// read near its target. False when there is none (with the people seen
   /// lately as obstacles when `with_people`).
   bool plan_path(int level) {
-    const std::vector<DiscObstacle>& obs = obstacles_at(level);
+    const std::vector<DiscObstacle>& obs = obstacles_at(std::min(level, 2));
+    const bool narrow = level >= 3;  // the footprint alone, no margin along walls
     std::optional<std::pair<State, State>> e = current_edge();
     if (!e) return false;
     const bool last_edge = edge_k + 1 == plan.front().edges.size();
     StepTarget t = plan.front().target;
     if (!last_edge) t.kind = StepTarget::Kind::kPoint;  // read on the way
     auto [g, accept] = goal_of(plan.front(), edge_k);
-    std::vector<std::uint8_t> blocked = obstacle_mask(obs);
+    std::vector<std::uint8_t> blocked = obstacle_mask(obs, !narrow);
     std::vector<std::uint8_t> clear = blocked;
     add_clearance(clear, e->first, accept, e->second);
     std::optional<ProductPath> r;
@@ -1194,7 +1280,7 @@ struct Executive::Impl {
     while (i + 1 < pts.size()) {
       std::size_t j = i + 1;
       while (j + 1 < pts.size() &&
-             segment_ok(pts[i], pts[j + 1], before, e->first, e->second, j + 1 >= goal_index, obs))
+             segment_ok(pts[i], pts[j + 1], before, e->first, e->second, j + 1 >= goal_index, obs, narrow))
         ++j;
       out.push_back(pts[j]);
       if (j < goal_index) before = field.at(pts[j]).may;
@@ -1202,12 +1288,6 @@ struct Executive::Impl {
     }
     path = std::move(out);
     nav_goal = path.back();
-    if (std::getenv("VRPC_DEBUG_PATH")) {
-      std::fprintf(stderr, "t=%.2f plan_path q=%d edge %d->%d level=%d cost=%.2f:", now(), q, e->first,
-                   e->second, level, r->cost);
-      for (Point p : path) std::fprintf(stderr, " (%.2f,%.2f)", p.x, p.y);
-      std::fprintf(stderr, "\n");
-    }
     nav_cost = r->cost;
     path_version = field.version();
     return true;
@@ -1268,7 +1348,7 @@ struct Executive::Impl {
     // (Re)plan the path.
     if (path.empty() || now() - last_plan > 1.0 || path_version != field.version()) {
       last_plan = now();
-      if (plan_path(0) || plan_path(1) || plan_path(2)) {
+      if (plan_path(0) || plan_path(1) || plan_path(2) || plan_path(3)) {
         no_path_since = -1;
       } else {
         path.clear();
@@ -1373,17 +1453,26 @@ struct Executive::Impl {
     std::optional<std::pair<State, State>> e = current_edge();
     bool static_way = false;
     if (e) {
-      std::vector<std::uint8_t> open(static_cast<std::size_t>(grid.width() * grid.height()), 0);
+      // A way past the fixed objects seen (people aside: they move).
+      update_obstacles();
       auto [g, accept] = goal_of(plan.front(), edge_k);
-      static_way = product.reach(start_here({q}), g, accept, &open).has_value();
+      static_way = product.reach(start_here({q}), g, accept, fixed_blocked(true)).has_value();
     }
     emit("blocked", {{"target", target_json(tg)},
                      {"at", xy(pos())},
-                     {"cause", static_way ? "people or objects in the way" : "no way to the target"}});
+                     {"cause", static_way ? "people in the way" : "no way to the target"}});
     if (blocked_events > 6) {
       finish(OutcomeKind::kStuck, "the robot cannot reach " + target_json(tg).dump() + " (" +
                                       std::to_string(blocked_events) + " attempts)");
       return false;
+    }
+    if (tg.kind == StepTarget::Kind::kExplore && static_way && !deferred.count("region " + tg.region)) {
+      // People in the way of this search: another target first.
+      deferred["region " + tg.region] = now() + 90.0;
+      StepTarget before = tg;
+      if (choose_next("gate", "people stand in the way of the search of " + tg.region + "; another target first") &&
+          !(plan.front().target.kind == before.kind && plan.front().target.region == before.region))
+        return true;
     }
     if (tg.kind == StepTarget::Kind::kExplore && viewpoint) {
       // Another viewpoint of the same search.
@@ -1394,7 +1483,15 @@ struct Executive::Impl {
       return !finished;
     }
     if (static_way) {
-      // Wait and try again: people move.
+      // People in the way: another target first (come back later), else
+      // wait and try again (people move).
+      if (tg.kind == StepTarget::Kind::kInstance && !deferred.count(tg.id)) {
+        deferred[tg.id] = now() + 90.0;
+        StepTarget before = tg;
+        if (choose_next("gate", "people stand in the way of " + tg.id + "; another target first") &&
+            !(plan.front().target.kind == before.kind && plan.front().target.id == before.id))
+          return true;
+      }
       reset_navigation();
       return true;
     }
@@ -1443,6 +1540,14 @@ void Executive::Impl::handle_frame(const perception::Frame& frame) {
       if (KnownInstance* seen = k.find(o.instance_id)) {
         seen->seen_at = at;
         seen->moving = o.moving;
+        if (seen->sightings.empty() || seen->sightings.back() != frame.time)
+          seen->sightings.push_back(frame.time);
+        // A person's body is the cylinder rule's; another object's the extent of its points
+        // (half the larger horizontal side, capped: a cluster may take in some floor or wall).
+        if (!o.person)
+          seen->body = std::clamp(std::max({seen->body, 0.5 * o.size.x(), 0.5 * o.size.y()}), 0.03, 0.3);
+        while (seen->sightings.size() > 1 && seen->sightings.front() < frame.time - 5.0)
+          seen->sightings.erase(seen->sightings.begin());
       }
     objects.push_back({{"class", o.object_class},
                        {"id", o.instance_id},

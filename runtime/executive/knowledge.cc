@@ -78,9 +78,6 @@ Letter Knowledge::observed_label(world::Point x, double t) const {
   return label_with(x, [&](const KnownInstance& k) { return observed(k, t); });
 }
 
-Letter Knowledge::expected_label(world::Point x) const {
-  return label_with(x, [](const KnownInstance& k) { return !k.missing; });
-}
 
 bool Knowledge::searched(const std::string& region) const {
   return std::find(searched_.begin(), searched_.end(), region) != searched_.end();
@@ -101,25 +98,6 @@ void Knowledge::mark_exhausted(const std::string& region) {
 
 void Knowledge::reopen(const std::string& region) {
   searched_.erase(std::remove(searched_.begin(), searched_.end(), region), searched_.end());
-}
-
-std::vector<const world::Region*> Knowledge::unsearched_regions_for(int prop) const {
-  std::vector<const world::Region*> out;
-  const PropInfo& p = mission_.props()[prop];
-  const world::World& w = mission_.world();
-  for (const world::Region& r : w.map().regions) {
-    if (searched(r.name)) continue;
-    if (p.binding) {
-      // The binding holds somewhere in r: test r's vertices' centroid and a
-      // few interior points (bindings are Boolean formulas over regions).
-      world::Point c{0, 0};
-      for (const world::Point& v : r.polygon) c = c + v;
-      c = (1.0 / r.polygon.size()) * c;
-      if (!w.region_formula_holds(p.binding, c)) continue;
-    }
-    out.push_back(&r);
-  }
-  return out;
 }
 
 }  // namespace vrpc::executive

@@ -30,6 +30,11 @@ struct KnownInstance {
   world::Point seen_at{std::numeric_limits<double>::quiet_NaN(),
                        std::numeric_limits<double>::quiet_NaN()};
   double last_seen = -std::numeric_limits<double>::infinity();  ///< seconds; -inf: never
+  /// Times of the camera frames it was seen in lately (the last few seconds).
+  std::vector<double> sightings;
+  /// Metres: the radius of its body on the floor as perception saw it (half
+  /// the largest horizontal extent of its points); 0 until seen.
+  double body = 0;
 };
 
 /// The executive's world knowledge.
@@ -51,26 +56,26 @@ class Knowledge {
   /// Whether proposition `prop` (an object one) may be satisfied by `inst`:
   /// same class and its position satisfies the binding.
   bool valid_for(int prop, const KnownInstance& inst) const;
-  /// Whether instance `inst` counts as observed at time t (seen within the
-  /// observation window and not missing).
+  /// Whether instance `inst` counts as observed at time t: not missing, and
+  /// seen in at least `min_sightings` camera frames within the observation
+  /// window (one detector box is no evidence: a false positive beside a
+  /// believed instance would fire the gate).
   bool observed(const KnownInstance& inst, double t) const {
     const bool person = std::find(person_classes.begin(), person_classes.end(),
                                   inst.object_class) != person_classes.end();
-    return !inst.missing && inst.last_seen >= t - (person ? observe_window : fixed_observe_window);
+    const double since = t - (person ? observe_window : fixed_observe_window);
+    if (inst.missing || inst.last_seen < since) return false;
+    int n = 0;
+    for (double s : inst.sightings) n += s >= since;
+    return n >= min_sightings;
   }
+  /// Camera frames an instance must be seen in within the window to count as observed.
+  int min_sightings = 2;
 
   /// The observed label at x at time t: region propositions by position;
   /// an object proposition when an observed valid instance is within its
   /// interaction radius of x.
   Letter observed_label(world::Point x, double t) const;
-  /// The label x would have if every non-missing instance were where it is
-  /// believed to be (the router's and the oracle's expectation).
-  Letter expected_label(world::Point x) const;
-
-  /// The region propositions at x only (the label between places).
-  Letter region_label(world::Point x) const {
-    return label_with(x, [](const KnownInstance&) { return false; });
-  }
 
   /// Region search bookkeeping (exploration).
   bool searched(const std::string& region) const;
@@ -83,9 +88,6 @@ class Knowledge {
   void reopen(const std::string& region);
   /// The regions searched so far, in the order they were.
   const std::vector<std::string>& searched_regions() const { return searched_; }
-  /// The map's regions that satisfy `prop`'s binding somewhere (all regions
-  /// for an unbound object), unsearched ones only.
-  std::vector<const world::Region*> unsearched_regions_for(int prop) const;
 
   /// Seconds a person stays observed after its last sighting.
   double observe_window = 0.6;

@@ -46,6 +46,12 @@ bool eval_on_mask(ltl::Formula f, std::uint64_t mask, const world::Map& map) {
   }
 }
 
+/// Cells are labelled a hair off their centres and corners: maps give region
+/// edges in round numbers, and a cell centred exactly on an edge shared by
+/// two regions would read a letter (both regions) that holds nowhere but on
+/// the edge itself.
+const Point kNudge{1.2345e-7, 2.3456e-7};
+
 struct LabelHash {
   std::size_t operator()(const PlaceLabel& l) const {
     std::uint64_t h = l.must * 0x9E3779B97F4A7C15ull;
@@ -85,7 +91,7 @@ LabelField::LabelField(const MissionModel& mission, const NavGrid& grid)
     for (int j = j0; j <= j1; ++j)
       for (int i = i0; i <= i1; ++i) {
         int c = j * grid.width() + i;
-        if (mission.world().in_region(reg, grid.centre(c))) {
+        if (mission.world().in_region(reg, grid.centre(c) + kNudge)) {
           cell_regions_[static_cast<std::size_t>(c)] |= std::uint64_t{1} << r;
           region_cells_[r].push_back(c);
         }
@@ -99,7 +105,7 @@ LabelField::LabelField(const MissionModel& mission, const NavGrid& grid)
     std::vector<std::uint64_t> vmask(static_cast<std::size_t>((w + 1) * (h + 1)));
     for (int j = 0; j <= h; ++j)
       for (int i = 0; i <= w; ++i)
-        vmask[static_cast<std::size_t>(j * (w + 1) + i)] = regions_at({o.x + i * r, o.y + j * r});
+        vmask[static_cast<std::size_t>(j * (w + 1) + i)] = regions_at(Point{o.x + i * r, o.y + j * r} + kNudge);
     region_mixed_.assign(static_cast<std::size_t>(n), 0);
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) {
@@ -272,8 +278,7 @@ std::vector<LabelField::Piece> LabelField::pieces(Point a, Point b) const {
     std::vector<double> c = world::segment_circle_crossings(a, b, d.centre, d.radius);
     ts.insert(ts.end(), c.begin(), c.end());
   }
-  std::sort(ts.begin(), ts.end());
-  ts.erase(std::unique(ts.begin(), ts.end()), ts.end());
+  world::merge_parameters(ts, world::distance(a, b));
   ts.push_back(1);
   std::vector<Piece> out;
   double prev = 0;

@@ -1,8 +1,6 @@
 #include "runtime/executive/monte_carlo.h"
 
 #include <atomic>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -37,7 +35,9 @@ std::uint64_t run_seed(std::uint64_t seed, int index) {
 
 OracleVerdict oracle(const MissionModel& mission, const backends::Scenario& truth, int cycles) {
   // The true free space: the map's, less the solid objects that stand still
-  // (an extra can in a doorway closes it for the oracle too).
+  // (an extra can in a doorway closes it for the oracle too), with no
+  // safety margin and the objects' shapes inscribed: the oracle is never
+  // stricter than the world (where the robot got through, a way existed).
   world::Map map = mission.world().map();
   for (const backends::SimInstance& si : truth.instances) {
     if (!si.solid || si.route || !si.present_at(0)) continue;
@@ -46,7 +46,7 @@ OracleVerdict oracle(const MissionModel& mission, const backends::Scenario& trut
     const backends::Shape& sh = si.shape;
     if (sh.kind == backends::Shape::kCylinder) {
       for (int k = 0; k < 8; ++k) {
-        double a = 2 * M_PI * k / 8, r = sh.radius;  // inscribed: the oracle is optimistic
+        double a = 2 * M_PI * k / 8, r = sh.radius;  // the octagon inside the circle
         ob.polygon.push_back({si.position.x + r * std::cos(a), si.position.y + r * std::sin(a)});
       }
     } else {
@@ -61,7 +61,7 @@ OracleVerdict oracle(const MissionModel& mission, const backends::Scenario& trut
     std::lock_guard<std::mutex> lock(build_mutex());  // World construction is serialized
     true_world = std::make_unique<world::World>(std::move(map));
   }
-  NavGrid grid(*true_world, 0.1, 0.0);  // no safety margin: the oracle is optimistic
+  NavGrid grid(*true_world, 0.1, 0.0);  // no margin along walls
   Knowledge k(mission);
   // The true world: every prior instance where it really is (or missing),
   // extra instances added; nothing left to search.
@@ -119,14 +119,6 @@ std::vector<SimRun> monte_carlo(const MissionModel& mission, const backends::Sce
     for (int i = next++; i < options.runs; i = next++) {
       backends::Scenario sc =
           backends::vary_scenario(base, run_seed(options.seed, i), options.variation);
-      if (const char* dbg = std::getenv("VRPC_DEBUG_SIM_RUN"); dbg && std::atoi(dbg) == i) {
-        std::lock_guard<std::mutex> lock(build_mutex());
-        for (const backends::SimInstance& si : sc.instances)
-          std::fprintf(stderr, "run %d: %s %s at (%.3f, %.3f)%s%s appear %.1f vanish %.1f\n", i,
-                       si.id.c_str(), si.object_class.c_str(), si.position.x, si.position.y,
-                       si.absent ? " absent" : "", si.route ? " walks" : "", si.appear_time,
-                       si.vanish_time);
-      }
       std::unique_ptr<backends::Backend> backend;
       {
         std::lock_guard<std::mutex> lock(build_mutex());

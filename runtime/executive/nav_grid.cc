@@ -15,14 +15,16 @@ NavGrid::NavGrid(const world::World& world, double resolution, double margin) : 
   w_ = std::max(1, static_cast<int>(std::ceil(b.width() / res_)));
   h_ = std::max(1, static_cast<int>(std::ceil(b.height() / res_)));
   free_.assign(static_cast<std::size_t>(w_) * h_, 0);
+  exact_.assign(static_cast<std::size_t>(w_) * h_, 0);
   // A cell is free when the footprint fits at its centre and `margin` away
   // from it in the four axis directions: the footprint inflated by about the
   // margin, so that paths between cell centres keep clear of corners.
   const double m = margin;
   for (int c = 0; c < w_ * h_; ++c) {
     Point p = centre(c);
-    free_[c] = world.is_free(p) && world.is_free({p.x + m, p.y}) && world.is_free({p.x - m, p.y}) &&
-                       world.is_free({p.x, p.y + m}) && world.is_free({p.x, p.y - m})
+    exact_[c] = world.is_free(p) ? 1 : 0;
+    free_[c] = exact_[c] && (m <= 0 || (world.is_free({p.x + m, p.y}) && world.is_free({p.x - m, p.y}) &&
+                                        world.is_free({p.x, p.y + m}) && world.is_free({p.x, p.y - m})))
                    ? 1
                    : 0;
   }
@@ -38,8 +40,8 @@ Point NavGrid::centre(int c) const {
   return {origin_.x + (c % w_ + 0.5) * res_, origin_.y + (c / w_ + 0.5) * res_};
 }
 
-bool NavGrid::blocked(int c, const std::vector<DiscObstacle>& extra) const {
-  if (!free_[c]) return true;
+bool NavGrid::blocked(int c, const std::vector<DiscObstacle>& extra, bool exact) const {
+  if (!(exact ? exact_[c] : free_[c])) return true;
   Point p = centre(c);
   for (const DiscObstacle& d : extra)
     if (world::distance(p, d.centre) < d.radius) return true;
@@ -47,7 +49,7 @@ bool NavGrid::blocked(int c, const std::vector<DiscObstacle>& extra) const {
 }
 
 std::optional<int> NavGrid::nearest_free(Point p, double max_dist,
-                                         const std::vector<DiscObstacle>& extra) const {
+                                         const std::vector<DiscObstacle>& extra, bool exact) const {
   int c0 = cell_of(p);
   int r = static_cast<int>(std::ceil(max_dist / res_));
   int ci = c0 % w_, cj = c0 / w_;
@@ -56,7 +58,7 @@ std::optional<int> NavGrid::nearest_free(Point p, double max_dist,
   for (int j = std::max(0, cj - r); j <= std::min(h_ - 1, cj + r); ++j)
     for (int i = std::max(0, ci - r); i <= std::min(w_ - 1, ci + r); ++i) {
       int c = j * w_ + i;
-      if (blocked(c, extra)) continue;
+      if (blocked(c, extra, exact)) continue;
       double d = world::distance(centre(c), p);
       if (d <= max_dist && d < best_d) best_d = d, best = c;
     }
@@ -74,11 +76,11 @@ const double kCost16[16] = {1,      1,      1,      1,      M_SQRT2, M_SQRT2, M_
                             kSqrt5, kSqrt5, kSqrt5, kSqrt5, kSqrt5,  kSqrt5,  kSqrt5,  kSqrt5};
 }  // namespace
 
-bool NavGrid::line_free(Point a, Point b, const std::vector<DiscObstacle>& extra) const {
+bool NavGrid::line_free(Point a, Point b, const std::vector<DiscObstacle>& extra, bool exact) const {
   double len = world::distance(a, b);
   int n = std::max(1, static_cast<int>(std::ceil(len / (res_ * 0.25))));
   for (int k = 0; k <= n; ++k)
-    if (blocked(cell_of(world::lerp(a, b, static_cast<double>(k) / n)), extra)) return false;
+    if (blocked(cell_of(world::lerp(a, b, static_cast<double>(k) / n)), extra, exact)) return false;
   return true;
 }
 

@@ -33,11 +33,17 @@ class NavGrid {
   int cell_of(world::Point p) const;
   /// The centre of cell c.
   world::Point centre(int c) const;
-  /// Whether the robot's centre may be in cell c (static map only).
+  /// Whether the robot's centre may be in cell c (static map only), the
+  /// footprint grown by the margin.
   bool free(int c) const { return free_[c] != 0; }
-  /// The free cell nearest to p within `max_dist` metres, if any.
+  /// Whether the footprint itself fits at cell c's centre (no margin): the
+  /// robot can be there, narrowly (free(c) implies free_exact(c)).
+  bool free_exact(int c) const { return exact_[c] != 0; }
+  /// The free cell nearest to p within `max_dist` metres, if any
+  /// (`exact`: free_exact cells count too).
   std::optional<int> nearest_free(world::Point p, double max_dist = 1.5,
-                                  const std::vector<DiscObstacle>& extra = {}) const;
+                                  const std::vector<DiscObstacle>& extra = {},
+                                  bool exact = false) const;
 
   /// A* from a to b avoiding `extra`; the waypoints (cell centres, line-of-
   /// sight shortened, a first, b last) or nothing when b is unreachable.
@@ -55,15 +61,18 @@ class NavGrid {
   /// The geodesic distance from the field's source to the nearest free cell
   /// within r of c (distance_in(field, c) when r = 0 or no cell is free there).
   double distance_to_disc(const std::vector<double>& field, world::Point c, double r) const;
-  /// Whether the straight segment a–b stays in free cells (and out of `extra`).
-  bool line_free(world::Point a, world::Point b, const std::vector<DiscObstacle>& extra = {}) const;
+  /// Whether the straight segment a–b stays in free cells (free_exact ones
+  /// when `exact`) and out of `extra`.
+  bool line_free(world::Point a, world::Point b, const std::vector<DiscObstacle>& extra = {},
+                 bool exact = false) const;
 
  private:
-  bool blocked(int c, const std::vector<DiscObstacle>& extra) const;
+  bool blocked(int c, const std::vector<DiscObstacle>& extra, bool exact = false) const;
   double res_;
   world::Point origin_;
   int w_ = 0, h_ = 0;
   std::vector<std::uint8_t> free_;
+  std::vector<std::uint8_t> exact_;
 };
 
 /// A free point of region r for the robot to go to: the free cell of r

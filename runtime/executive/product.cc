@@ -149,7 +149,7 @@ void Product::refresh() {
 }
 
 std::optional<ProductNode> Product::start_node(const Start& s, State q) const {
-  std::optional<int> c = grid_.nearest_free(s.x, 0.6);
+  std::optional<int> c = grid_.nearest_free(s.x, 0.6, {}, /*exact=*/true);
   if (!c) return std::nullopt;
   ProductNode n;
   n.q = q;
@@ -248,7 +248,9 @@ std::optional<ProductPath> Product::search(const std::vector<ProductNode>& start
 
 namespace {
 
-/// Calls f(neighbour cell, cost) for the free 8-neighbours of c (no corner cutting).
+/// Calls f(neighbour cell, cost) for the 8-neighbours of c where the
+/// footprint fits (NavGrid::free_exact: callers close the cells within the
+/// grid's margin with their `blocked` masks when they want it), no corner cutting.
 template <class F>
 void for_each_neighbour(const NavGrid& g, int c, F&& f) {
   const int w = g.width(), h = g.height();
@@ -257,8 +259,8 @@ void for_each_neighbour(const NavGrid& g, int c, F&& f) {
     int i = ci + kDi[k], j = cj + kDj[k];
     if (i < 0 || j < 0 || i >= w || j >= h) continue;
     int nb = j * w + i;
-    if (!g.free(nb)) continue;
-    if (k >= 4 && (!g.free(cj * w + i) || !g.free(j * w + ci))) continue;
+    if (!g.free_exact(nb)) continue;
+    if (k >= 4 && (!g.free_exact(cj * w + i) || !g.free_exact(j * w + ci))) continue;
     f(nb, k < 4 ? kStraight : kDiagonal);
   }
 }

@@ -12,7 +12,9 @@
 // letter it may turn out to have (a believed instance there or not, see
 // for_each_completion) leaves the NBA a live state: routes never count on an
 // object being absent. An optimistic move reads the expected letter plus one
-// object proposition a search there may find (exploration).
+// object proposition a search there may find (exploration). The product's
+// cells are those where the footprint fits (NavGrid::free_exact); searches
+// take a mask of further closed cells (the grid's margin, obstacles).
 #pragma once
 
 #include <cstdint>
