@@ -15,7 +15,7 @@
 // the worlds the oracle calls feasible. Exit 1 when one is missed.
 //
 //   build/bin/bench_runtime_missions [--missions N] [--worlds W] [--generated G] [--seed S]
-//                                    [--iterations K] [--jobs J] [--time-limit T]
+//                                    [--iterations K] [--jobs J] [--time-limit T] [--only MAP]
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   o.worlds = 100;
   o.iterations = 5000;
   int generated = 7;
+  std::string only;
   for (int i = 1; i < argc; ++i) {
     auto next = [&] { return i + 1 < argc ? argv[++i] : "0"; };
     if (!std::strcmp(argv[i], "--missions")) o.missions = std::atoi(next());
@@ -54,6 +55,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--iterations")) o.iterations = std::strtoull(next(), nullptr, 10);
     else if (!std::strcmp(argv[i], "--jobs")) o.jobs = std::atoi(next());
     else if (!std::strcmp(argv[i], "--time-limit")) o.time_limit = std::atof(next());
+    else if (!std::strcmp(argv[i], "--only")) only = next();
     else {
       std::fprintf(stderr, "bench_runtime_missions: unknown option '%s'\n", argv[i]);
       return 2;
@@ -70,6 +72,7 @@ int main(int argc, char** argv) {
               "p/orc", "seconds");
   TrialStats all;
   for (const testing::TrialWorld& w : worlds) {
+    if (!only.empty() && w.name != only) continue;
     TrialStats s = testing::run_trial(w, o);
     row(w.name, s);
     all.add(s);

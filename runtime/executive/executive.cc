@@ -180,6 +180,8 @@ struct Executive::Impl {
 
   // The shield.
   double last_shield_event = -kInf;
+  /// Commands the shield refused since the robot last made progress.
+  long shield_since_progress = 0;
   Point prev_pos;  // the robot's position at the previous control step
 
   // Gait selection (control::GaitSelector: the paper's rule with hysteresis).
@@ -1383,7 +1385,7 @@ struct Executive::Impl {
     double remaining = path.size() > 1 ? world::distance(x, path[1]) : d;
     for (std::size_t i = 2; i < path.size(); ++i)
       remaining += world::distance(path[i - 1], path[i]);
-    if (remaining < best_goal_dist - 0.2) best_goal_dist = remaining, last_progress = now();
+    if (remaining < best_goal_dist - 0.2) best_goal_dist = remaining, last_progress = now(), shield_since_progress = 0;
     return cmd;
   }
 
@@ -1412,13 +1414,15 @@ struct Executive::Impl {
     }
     if (!hit) return cmd;
     ++out.shield_interventions;
-    if (now() - last_shield_event > 1.0)
+    ++shield_since_progress;
+    if (now() - last_shield_event > 1.0) {
+      last_shield_event = now();
       emit("shield", {{"at", xy(pose.position())},
                       {"letter", mission.letter_to_string(hit->letter)},
                       {"where", xy(hit->where)},
                       {"command", json::array({round3(cmd.vx), round3(cmd.vy), round3(cmd.yaw_rate)})},
                       {"action", "stop and re-plan"}});
-    last_shield_event = now();
+    }
     path.clear();  // re-plan at the next step
     cmd.vx = cmd.vy = 0;
     return cmd;
@@ -1458,9 +1462,15 @@ struct Executive::Impl {
       auto [g, accept] = goal_of(plan.front(), edge_k);
       static_way = product.reach(start_here({q}), g, accept, fixed_blocked(true)).has_value();
     }
+    // The shield refused most commands of the window: the way passes within
+    // the tracking margin of a letter the task forbids.
+    const bool shield_held = shield_since_progress > 0.5 * 25.0 / ex.opt_.dt;
+    shield_since_progress = 0;
     emit("blocked", {{"target", target_json(tg)},
                      {"at", xy(pos())},
-                     {"cause", static_way ? "people in the way" : "no way to the target"}});
+                     {"cause", shield_held   ? "the shield holds the robot"
+                               : static_way ? "people in the way"
+                                            : "no way to the target"}});
     if (blocked_events > 6) {
       finish(OutcomeKind::kStuck, "the robot cannot reach " + target_json(tg).dump() + " (" +
                                       std::to_string(blocked_events) + " attempts)");

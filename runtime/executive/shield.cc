@@ -41,13 +41,21 @@ std::optional<ShieldHit> shield_check(const Product& product, const LabelField& 
   Point u{1, 0};
   if (speed > 1e-9) u = (1.0 / speed) * v;
   const Point n{-u.y, u.x};
-  const Point end = x + (reach + env.margin) * u;
-  const Point start = x - env.margin * u;
-  if (auto hit = replay(product, field, states, current, x, end)) return hit;
-  if (env.margin > 0) {
+  // The capsule of radius `margin` around the segment x .. x + reach u, by
+  // five lines through it: the axis, extended by the margin at both ends;
+  // the two sides at the full margin, as long as the segment; and two at
+  // margin / sqrt(2), extended by as much (so the outline is an octagon
+  // inscribed in the capsule: no corner reaches further than the margin).
+  const double m = env.margin;
+  if (auto hit = replay(product, field, states, current, x, x + (reach + m) * u)) return hit;
+  if (m > 0) {
+    if (auto hit = replay(product, field, states, current, x, x - m * u)) return hit;
+    const double d = m / std::sqrt(2.0);
     for (double side : {-1.0, 1.0}) {
-      Point off = (side * env.margin) * n;
-      if (auto hit = replay(product, field, states, current, start + off, end + off)) return hit;
+      const Point full = (side * m) * n, diag = (side * d) * n;
+      if (auto hit = replay(product, field, states, current, x + full, x + full + reach * u)) return hit;
+      if (auto hit = replay(product, field, states, current, x + diag - d * u, x + diag + (reach + d) * u))
+        return hit;
     }
   }
   return std::nullopt;
