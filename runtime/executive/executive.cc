@@ -43,6 +43,8 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kLookahead = 0.4;  ///< metres along the path for pure pursuit
+constexpr double kRestingAfter = 10.0;  ///< seconds a person stands still before routes go around her
+constexpr int kPeopleWaits = 12;       ///< `blocked` waits for people before they count as attempts
 constexpr double kPersonRadius = 0.2;  ///< metres: a person's body around the position perception gives (the cylinder rule's)
 
 double round3(double v) {
@@ -149,6 +151,7 @@ struct Executive::Impl {
   std::map<std::string, int> refusals;
   static constexpr int kMaxRefusals = 3;
   int blocked_events = 0;  // `blocked` events since the last transition
+  int people_waits = 0;    // of them, waits for people in the way (they move; up to kPeopleWaits)
   /// Instances people stand in the way of: other targets first, until then.
   std::map<std::string, double> deferred;
 
@@ -166,10 +169,13 @@ struct Executive::Impl {
   std::vector<DiscObstacle> tight_obstacles;  // the same, people with a small margin
   std::vector<DiscObstacle> fixed_obstacles;  // fixed objects seen only (no people: routes and infeasibility)
   std::vector<DiscObstacle> still_obstacles;  // fixed objects and people standing still (navigation, level 2)
+  std::vector<DiscObstacle> resting_people;   // people seen standing still for kRestingAfter or more
   std::vector<std::uint8_t> margin_mask;      // cells where the footprint fits, but not its margin
   std::vector<std::uint8_t> fixed_mask;       // cells inside fixed_obstacles (fixed_blocked())
   std::vector<std::uint8_t> fixed_exact_mask;  // the same, margin cells open (fixed_blocked(true))
   std::size_t fixed_mask_for = ~std::size_t{0};
+  std::vector<std::uint8_t> resting_mask;       // fixed_mask and the cells of resting_people
+  std::vector<std::uint8_t> resting_exact_mask;  // fixed_exact_mask and the same
   std::size_t fixed_mask_stamp = 0;           // bumped by update_obstacles()
   double blocked_since = -1;            // the backend has reported kBlocked since then
   double recover_until = -1;            // backing off until then
@@ -407,10 +413,14 @@ struct Executive::Impl {
   /// exploring for anything.
   std::optional<ProductPath> best_route(std::vector<State> states) {
     Product::Start st = start_here(std::move(states));
-    for (bool narrow : {false, true})
-      for (SearchMode m : {SearchMode::kNone, SearchMode::kUnknown, SearchMode::kAny})
-        if (std::optional<ProductPath> r = product.route_to_acceptance(st, m, fixed_blocked(narrow)))
-          return r;
+    for (bool resting : {true, false}) {
+      if (!resting && resting_people.empty()) break;
+      for (bool narrow : {false, true})
+        for (SearchMode m : {SearchMode::kNone, SearchMode::kUnknown, SearchMode::kAny})
+          if (std::optional<ProductPath> r =
+                  product.route_to_acceptance(st, m, fixed_blocked(narrow, resting)))
+            return r;
+    }
     return std::nullopt;
   }
 
@@ -526,13 +536,16 @@ struct Executive::Impl {
     if (!r) return;
     double old_cost = plan_cost_to_acceptance();
     if (!(r->cost < old_cost * 0.95 - 0.3)) return;
+    // Not back to a target people stand in the way of for now.
+    std::vector<PlanStep> steps = to_steps(*r);
+    for (const PlanStep& st : steps)
+      if (is_deferred(st.target)) return;
     // Replace the steps up to the next accepting visit.
     while (!plan.empty()) {
       bool acc = mission.accepting(plan.front().to);
       plan.pop_front();
       if (acc) break;
     }
-    std::vector<PlanStep> steps = to_steps(*r);
     for (auto it = steps.rbegin(); it != steps.rend(); ++it) plan.push_front(*it);
     edge_k = 0;
     json order = json::array();
@@ -555,6 +568,7 @@ struct Executive::Impl {
     if (to != q) refusals.clear();
     q = to;
     blocked_events = 0;
+    people_waits = 0;
     ++out.transitions;
     if (mission.accepting(q)) j["accepting"] = true;
     emit("transition", j);
@@ -675,6 +689,16 @@ struct Executive::Impl {
     return e;
   }
 
+  /// Whether `t` is an instance or a region search deferred for now.
+  bool is_deferred(const StepTarget& t) const {
+    std::string key;
+    if (t.kind == StepTarget::Kind::kInstance) key = t.id;
+    else if (t.kind == StepTarget::Kind::kExplore) key = "region " + t.region;
+    else return false;
+    auto it = deferred.find(key);
+    return it != deferred.end() && it->second >= now();
+  }
+
   /// Whether a search for `prop` at `cell` is in some region not deferred.
   bool searchable(int prop, int cell) const {
     if (deferred.empty()) return true;
@@ -715,14 +739,18 @@ struct Executive::Impl {
     StepTarget old = s.target;
     Product::Start st = start_here({q});
     std::optional<ProductPath> r;
-    for (bool narrow : {false, true}) {
-      for (SearchMode m : {SearchMode::kNone, SearchMode::kUnknown, SearchMode::kAny}) {
-        r = product.reach(st, Product::ReachGoal{e->first, e->second, m, -1},
-                          [&](int cell, int find) {
-                            if (find >= 0) return m != SearchMode::kNone && searchable(find, cell);
-                            return usable(cell);
-                          },
-                          fixed_blocked(narrow));
+    for (bool resting : {true, false}) {
+      if (!resting && resting_people.empty()) break;
+      for (bool narrow : {false, true}) {
+        for (SearchMode m : {SearchMode::kNone, SearchMode::kUnknown, SearchMode::kAny}) {
+          r = product.reach(st, Product::ReachGoal{e->first, e->second, m, -1},
+                            [&](int cell, int find) {
+                              if (find >= 0) return m != SearchMode::kNone && searchable(find, cell);
+                              return usable(cell);
+                            },
+                            fixed_blocked(narrow, resting));
+          if (r) break;
+        }
         if (r) break;
       }
       if (r) break;
@@ -1049,6 +1077,7 @@ struct Executive::Impl {
     tight_obstacles.clear();
     fixed_obstacles.clear();
     still_obstacles.clear();
+    resting_people.clear();
     fixed_mask_stamp += 1000003;
     const double fp = mission.world().footprint_radius();
     for (const KnownInstance& k : ex.knowledge_.instances()) {
@@ -1064,6 +1093,13 @@ struct Executive::Impl {
         obstacles.push_back({k.position, fp + std::max(0.25, body + 0.1)});
         tight_obstacles.push_back({k.position, fp + body + 0.05});
         if (!person && seen) still_obstacles.push_back({k.position, fp + body + 0.02});
+        // A person standing still (a resting patient) does not step aside.
+        if (person && !k.moving && recent) {
+          still_obstacles.push_back({k.position, fp + body + 0.05});
+          auto it = still_since.find(k.id);
+          if (it != still_since.end() && it->second > 0 && now() - it->second >= kRestingAfter)
+            resting_people.push_back({k.position, fp + body + 0.05});
+        }
         if (!person && seen) fixed_obstacles.push_back({k.position, fp + body + 0.02});
       }
       // Where it was seen, when that differs (a fixed object off its map
@@ -1084,13 +1120,24 @@ struct Executive::Impl {
   /// The cells routes and targets keep out of: where the fixed objects
   /// perception has seen are (not people: they move), and the grid's margin
   /// along walls unless `narrow` (recomputed when the obstacles change).
-  const std::vector<std::uint8_t>* fixed_blocked(bool narrow = false) {
+  /// With `resting`, also the people who have stood still for a while (a
+  /// resting patient does not step aside): routes prefer ways around them,
+  /// and fall back to ways through them (waiting) only when there is none.
+  const std::vector<std::uint8_t>* fixed_blocked(bool narrow = false, bool resting = false) {
     if (fixed_mask_for != fixed_obstacles.size() + fixed_mask_stamp) {
       fixed_exact_mask = obstacle_mask(fixed_obstacles, /*with_margin=*/false);
       fixed_mask = fixed_exact_mask;
       for (std::size_t c = 0; c < fixed_mask.size(); ++c) fixed_mask[c] |= margin_mask[c];
+      resting_exact_mask = fixed_exact_mask;
+      if (!resting_people.empty()) {
+        std::vector<std::uint8_t> rp = obstacle_mask(resting_people, /*with_margin=*/false);
+        for (std::size_t c = 0; c < rp.size(); ++c) resting_exact_mask[c] |= rp[c];
+      }
+      resting_mask = resting_exact_mask;
+      for (std::size_t c = 0; c < resting_mask.size(); ++c) resting_mask[c] |= margin_mask[c];
       fixed_mask_for = fixed_obstacles.size() + fixed_mask_stamp;
     }
+    if (resting && !resting_people.empty()) return narrow ? &resting_exact_mask : &resting_mask;
     return narrow ? &fixed_exact_mask : &fixed_mask;
   }
 
@@ -1453,14 +1500,16 @@ struct Executive::Impl {
   /// trying again; a target no way reaches means another one.
   bool on_blocked() {
     const StepTarget& tg = plan.front().target;
-    ++blocked_events;
     std::optional<std::pair<State, State>> e = current_edge();
-    bool static_way = false;
+    bool static_way = false, resting_way = false;
     if (e) {
-      // A way past the fixed objects seen (people aside: they move).
+      // A way past the fixed objects seen and the people resting (others
+      // move); else one past the fixed objects alone.
       update_obstacles();
       auto [g, accept] = goal_of(plan.front(), edge_k);
-      static_way = product.reach(start_here({q}), g, accept, fixed_blocked(true)).has_value();
+      static_way = product.reach(start_here({q}), g, accept, fixed_blocked(true, true)).has_value();
+      resting_way = !static_way && !resting_people.empty() &&
+                    product.reach(start_here({q}), g, accept, fixed_blocked(true)).has_value();
     }
     // The shield refused most commands of the window: the way passes within
     // the tracking margin of a letter the task forbids.
@@ -1469,8 +1518,13 @@ struct Executive::Impl {
     emit("blocked", {{"target", target_json(tg)},
                      {"at", xy(pos())},
                      {"cause", shield_held   ? "the shield holds the robot"
-                               : static_way ? "people in the way"
-                                            : "no way to the target"}});
+                               : static_way  ? "people in the way"
+                               : resting_way ? "people standing still in the way"
+                                             : "no way to the target"}});
+    // Waiting for people counts against the attempts only after many
+    // waits (a visitor may stand in a doorway for a minute or two).
+    const bool waiting = !shield_held && (static_way || resting_way) && ++people_waits <= kPeopleWaits;
+    if (!waiting) ++blocked_events;
     if (blocked_events > 6) {
       finish(OutcomeKind::kStuck, "the robot cannot reach " + target_json(tg).dump() + " (" +
                                       std::to_string(blocked_events) + " attempts)");

@@ -14,6 +14,25 @@ constexpr int kStraight = 10;  // centimetres per straight move of a 0.1 m cell 
 constexpr int kDiagonal = 14;
 constexpr int kDi[8] = {1, -1, 0, 0, 1, 1, -1, -1};
 constexpr int kDj[8] = {0, 0, 1, -1, 1, -1, 1, -1};
+constexpr double kEscape = 0.8;  // metres a search may cross blocked cells to leave its start
+
+/// Calls f(neighbour cell, cost) for the 8-neighbours of c where the
+/// footprint fits (NavGrid::free_exact: callers close the cells within the
+/// grid's margin with their `blocked` masks when they want it), no corner cutting.
+template <class F>
+void for_each_neighbour(const NavGrid& g, int c, F&& f) {
+  const int w = g.width(), h = g.height();
+  const int ci = c % w, cj = c / w;
+  for (int k = 0; k < 8; ++k) {
+    int i = ci + kDi[k], j = cj + kDj[k];
+    if (i < 0 || j < 0 || i >= w || j >= h) continue;
+    int nb = j * w + i;
+    if (!g.free_exact(nb)) continue;
+    if (k >= 4 && (!g.free_exact(cj * w + i) || !g.free_exact(j * w + ci))) continue;
+    f(nb, k < 4 ? kStraight : kDiagonal);
+  }
+}
+
 
 }  // namespace
 
@@ -193,6 +212,33 @@ std::optional<ProductPath> Product::search(const std::vector<ProductNode>& start
     buckets[0].push_back(id);
     ++queued;
   }
+  // A start inside a blocked cell (the robot closer to an obstacle than
+  // its margin, an estimate that moved onto it): the blocked cells around it,
+  // up to kEscape, may be crossed to get out; without this no way would
+  // leave the start at all.
+  for (int c : escape_cells_) escape_[static_cast<std::size_t>(c)] = 0;
+  escape_cells_.clear();
+  if (blocked) {
+    if (escape_.size() != static_cast<std::size_t>(ncells_)) escape_.assign(static_cast<std::size_t>(ncells_), 0);
+    const int reach = static_cast<int>(std::ceil(kEscape / grid_.resolution()));
+    for (const ProductNode& s : starts) {
+      if (!(*blocked)[static_cast<std::size_t>(s.cell)] || escape_[static_cast<std::size_t>(s.cell)]) continue;
+      const int w = grid_.width(), si = s.cell % w, sj = s.cell / w;
+      std::size_t head = escape_cells_.size();
+      escape_[static_cast<std::size_t>(s.cell)] = 1;
+      escape_cells_.push_back(s.cell);
+      while (head < escape_cells_.size()) {
+        const int c = escape_cells_[head++];
+        for_each_neighbour(grid_, c, [&](int nb, int) {
+          const std::size_t k = static_cast<std::size_t>(nb);
+          if (escape_[k] || !(*blocked)[k]) return;
+          if (std::abs(nb % w - si) > reach || std::abs(nb / w - sj) > reach) return;
+          escape_[k] = 1;
+          escape_cells_.push_back(nb);
+        });
+      }
+    }
+  }
   int best_goal = INT_MAX;
   std::size_t goal_from = 0, goal_to = 0;
   int goal_find = -1;
@@ -204,7 +250,8 @@ std::optional<ProductPath> Product::search(const std::vector<ProductNode>& start
       if (dist_[id] != d) continue;
       ProductNode u = node_of(id);
       expand(u, [&](const ProductNode& v, int cost, int find, bool goal) {
-        if (blocked && (*blocked)[static_cast<std::size_t>(v.cell)]) return;
+        if (blocked && (*blocked)[static_cast<std::size_t>(v.cell)] && !escape_[static_cast<std::size_t>(v.cell)])
+          return;
         int nd = d + cost;
         if (goal) {
           if (nd < best_goal) best_goal = nd, goal_from = id, goal_to = node_id(v), goal_find = find;
@@ -247,23 +294,6 @@ std::optional<ProductPath> Product::search(const std::vector<ProductNode>& start
 }
 
 namespace {
-
-/// Calls f(neighbour cell, cost) for the 8-neighbours of c where the
-/// footprint fits (NavGrid::free_exact: callers close the cells within the
-/// grid's margin with their `blocked` masks when they want it), no corner cutting.
-template <class F>
-void for_each_neighbour(const NavGrid& g, int c, F&& f) {
-  const int w = g.width(), h = g.height();
-  const int ci = c % w, cj = c / w;
-  for (int k = 0; k < 8; ++k) {
-    int i = ci + kDi[k], j = cj + kDj[k];
-    if (i < 0 || j < 0 || i >= w || j >= h) continue;
-    int nb = j * w + i;
-    if (!g.free_exact(nb)) continue;
-    if (k >= 4 && (!g.free_exact(cj * w + i) || !g.free_exact(j * w + ci))) continue;
-    f(nb, k < 4 ? kStraight : kDiagonal);
-  }
-}
 
 }  // namespace
 

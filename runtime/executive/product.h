@@ -189,6 +189,8 @@ class Product {
   std::vector<std::int32_t> parent_;
   std::vector<std::int8_t> parent_find_;  // the proposition found on the move into a node, or -1
   std::vector<std::size_t> touched_;
+  std::vector<std::uint8_t> escape_;  // blocked cells a search may cross to leave the obstacle it starts in
+  std::vector<int> escape_cells_;      // the cells set in escape_
 };
 
 }  // namespace vrpc::executive
