@@ -130,7 +130,7 @@ CompileResult compile(const CompileOptions& opts, const Progress& progress) {
     bool region = !p.is_bound_object() && world.names().is_region(p.name);
     bp.kind = region ? "region" : "object";
     if (!region) bp.object_class = p.is_bound_object() ? p.object_class : p.name;
-    if (p.is_bound_object()) bp.binding = ltl::to_string(p.binding);
+    if (p.is_bound_object()) bp.binding = ltl::binding_to_string(p.binding);  // canonical: not the interning order
     b.propositions.push_back(bp);
   }
   b.nba_hoa = automata::to_hoa(nba, b.task);

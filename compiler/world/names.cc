@@ -93,11 +93,11 @@ std::string MapNames::check_proposition(const ltl::Proposition& p) const {
   }
   if (!is_class(p.object_class)) return unknown_class_message(p.object_class);
   if (!p.binding.is_boolean())
-    return "binding '" + ltl::to_string(p.binding) + "' is not a Boolean formula over regions";
+    return "binding '" + ltl::binding_to_string(p.binding) + "' is not a Boolean formula over regions";
   for (ltl::Formula ap : ltl::atomic_propositions(p.binding)) {
     const ltl::Proposition& q = ap.prop();
     if (!q.object_class.empty() || !is_region(q.name))
-      return "in binding '" + ltl::to_string(p.binding) + "': " + unknown_region_message(q.name);
+      return "in binding '" + ltl::binding_to_string(p.binding) + "': " + unknown_region_message(q.name);
   }
   return "";
 }
