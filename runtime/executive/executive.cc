@@ -173,10 +173,10 @@ struct Executive::Impl {
   std::vector<std::uint8_t> margin_mask;      // cells where the footprint fits, but not its margin
   std::vector<std::uint8_t> fixed_mask;       // cells inside fixed_obstacles (fixed_blocked())
   std::vector<std::uint8_t> fixed_exact_mask;  // the same, margin cells open (fixed_blocked(true))
-  std::size_t fixed_mask_for = ~std::size_t{0};
+  std::vector<DiscObstacle> masked_fixed, masked_resting;  // what the masks were computed from
+  bool masks_valid = false;
   std::vector<std::uint8_t> resting_mask;       // fixed_mask and the cells of resting_people
   std::vector<std::uint8_t> resting_exact_mask;  // fixed_exact_mask and the same
-  std::size_t fixed_mask_stamp = 0;           // bumped by update_obstacles()
   double blocked_since = -1;            // the backend has reported kBlocked since then
   double recover_until = -1;            // backing off until then
   int contacts_here = 0;                // contacts in a row near the same place
@@ -1078,7 +1078,6 @@ struct Executive::Impl {
     fixed_obstacles.clear();
     still_obstacles.clear();
     resting_people.clear();
-    fixed_mask_stamp += 1000003;
     const double fp = mission.world().footprint_radius();
     for (const KnownInstance& k : ex.knowledge_.instances()) {
       const bool person = is_person(k.object_class);
@@ -1124,7 +1123,13 @@ struct Executive::Impl {
   /// resting patient does not step aside): routes prefer ways around them,
   /// and fall back to ways through them (waiting) only when there is none.
   const std::vector<std::uint8_t>* fixed_blocked(bool narrow = false, bool resting = false) {
-    if (fixed_mask_for != fixed_obstacles.size() + fixed_mask_stamp) {
+    auto same = [](const std::vector<DiscObstacle>& a, const std::vector<DiscObstacle>& b) {
+      return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const DiscObstacle& x, const DiscObstacle& y) {
+        return x.centre.x == y.centre.x && x.centre.y == y.centre.y && x.radius == y.radius;
+      });
+    };
+    // update_obstacles() runs every control step; the masks only change with what it finds.
+    if (!masks_valid || !same(masked_fixed, fixed_obstacles) || !same(masked_resting, resting_people)) {
       fixed_exact_mask = obstacle_mask(fixed_obstacles, /*with_margin=*/false);
       fixed_mask = fixed_exact_mask;
       for (std::size_t c = 0; c < fixed_mask.size(); ++c) fixed_mask[c] |= margin_mask[c];
@@ -1135,7 +1140,9 @@ struct Executive::Impl {
       }
       resting_mask = resting_exact_mask;
       for (std::size_t c = 0; c < resting_mask.size(); ++c) resting_mask[c] |= margin_mask[c];
-      fixed_mask_for = fixed_obstacles.size() + fixed_mask_stamp;
+      masked_fixed = fixed_obstacles;
+      masked_resting = resting_people;
+      masks_valid = true;
     }
     if (resting && !resting_people.empty()) return narrow ? &resting_exact_mask : &resting_mask;
     return narrow ? &fixed_exact_mask : &fixed_mask;
